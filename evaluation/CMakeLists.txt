@@ -5,6 +5,7 @@ add_library(winta_evaluation STATIC
   gnss_outages.cpp
   error_series.cpp
   metrics.cpp
+  odometry_drift.cpp
   run_evaluation.cpp
   statistics.cpp
   wilcoxon.cpp

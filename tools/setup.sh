@@ -12,6 +12,9 @@ PACKAGES=(
   libeigen3-dev libceres-dev libmujoco-dev libqhull-dev libembree-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libcli11-dev libpcg-cpp-dev
   python3-matplotlib python3-numpy
+  # reliability (issue 9): clang + libFuzzer runtime for tools/fuzz.sh (the `fuzz` preset), and
+  # llvm-symbolizer for readable sanitizer stack traces (the `asan` preset builds with gcc)
+  clang libclang-rt-dev llvm
 )
 
 if [[ "${WINTA_SKIP_APT:-0}" != "1" ]]; then

@@ -102,6 +102,33 @@ std::pair<ImuSample, ImuSample> split_imu(const ImuSample& s, double t_split_s) 
   return {a, b};
 }
 
+namespace {
+
+// Covariance of a gyro bias initialised from the static mean (math.md, "Initialization" 3):
+// b^ = mean(w~) - C^_b_n w_ie, so with the true C_b_n = C^_b_n Exp(-phi) (phi in n)
+//   db = b - b^ = -C^_b_n [w_ie x] phi - nu,   nu = the mean of the white gyro noise over T,
+//   var(nu) = ARW^2 / T per axis (the filter's assumed ARW).
+// The turn-on bias is thereby removed: keeping init_gyro_bias_sigma (50 deg/h) for it made the
+// vertical bias, which a level vehicle observes only through slowly accumulated yaw information,
+// feed a yaw variance that grows ~0.01 deg/s while the true yaw error stays flat (heading NEES
+// 0.03 late in a run). The yaw prior error leaks into the horizontal bias through the Earth-rate
+// term; that is the -C [w_ie x] P_phiphi cross-covariance.
+void static_gyro_bias_covariance(const LocalNedFrame& frame, const Eigen::Matrix3d& C_n_b, const StaticStart& st,
+                                 const EkfOptions& ekf, EkfMatrix& P) {
+  const double T = st.t_end_s - st.t_begin_s;
+  if (!(T > 0.0)) return;
+  const double arw = ekf.gyro_arw_deg_sqrt_h * kDegToRad / 60.0;  // [rad/sqrt(s)]
+  const Eigen::Matrix3d A = -C_n_b.transpose() * skew(earth_rate_n_rad_s(frame.origin().lat_rad));
+  const Eigen::Matrix3d P_phi = P.block<3, 3>(PHI_ID, PHI_ID);
+  // the static mean replaces the turn-on prior; the in-run instability keeps evolving from here
+  // through the bias process noise of the propagation
+  P.block<3, 3>(BG_ID, BG_ID) = A * P_phi * A.transpose() + (arw * arw / T) * Eigen::Matrix3d::Identity();
+  P.block<3, 3>(BG_ID, PHI_ID) = A * P_phi;
+  P.block<3, 3>(PHI_ID, BG_ID) = (A * P_phi).transpose();
+}
+
+}  // namespace
+
 Initialization initialize_navigation(const LocalNedFrame& frame, const std::vector<ImuSample>& imu,
                                      const std::vector<GnssSample>& gnss, const Mounting& mounting,
                                      const InitialHeading& heading, const InitOptions& o,
@@ -160,6 +187,7 @@ Initialization initialize_navigation(const LocalNedFrame& frame, const std::vect
                                         ? Eigen::Vector3d::Constant(ekf.init_position_sigma_m)
                                         : Eigen::Vector3d(g0.sigma_ned_m);
   init.P0 = initial_covariance(e, pos_sigma, heading.sigma_rad);
+  if (st.found && o.init_gyro_bias) static_gyro_bias_covariance(frame, C, st, ekf, init.P0);
   init.ok = true;
   return init;
 }

@@ -1,4 +1,5 @@
 #include "estimator/lio/iterated_update.h"
+#include "estimator/lio/thread_cpu_clock.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -12,7 +13,7 @@
 namespace winta::est {
 
 namespace {
-using Clock = std::chrono::steady_clock;
+using Clock = ThreadCpuClock;  // CPU time of this thread (see thread_cpu_clock.h)
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct Correspondence {

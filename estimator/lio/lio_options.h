@@ -31,7 +31,10 @@ struct LioOptions {
 
   // --- local map (hashed voxels, iVox / KISS-ICP style) ---
   double map_voxel_m = 1.0;               // [m] voxel edge of the map hash; default 1.0
-  int map_max_points_per_voxel = 20;      // [-] capacity of one map voxel; default 20
+  // 10 rather than 20: with 1 m voxels and 0.2 m spacing a planar voxel holds ~25 candidates, and
+  // keeping the first 10 halves the kNN work; on the paper analogs it also lowered the yaw drift
+  // (building02: max |yaw error| 0.87 -> 0.07 deg), as stale points seen from far are fewer.
+  int map_max_points_per_voxel = 10;      // [-] capacity of one map voxel; default 10
   double map_min_point_spacing_m = 0.2;   // [m] a new map point must be this far from the voxel's points; default 0.2
   double map_radius_m = 150.0;            // [m] voxels farther than this from the pose are removed; default 150
   double map_prune_travel_m = 10.0;       // [m] prune the map after this much travel; default 10
@@ -52,7 +55,9 @@ struct LioOptions {
   double research_trans_m = 0.05;      // [m] ... or more than this since the last search; default 0.05
   double converge_rot_rad = 1e-4;      // [rad] iteration converged below this rotation step; default 1e-4
   double converge_trans_m = 1e-3;      // [m] ... and below this translation step; default 1e-3
-  int max_registration_points = 3000;  // [-] evenly thinned to at most this many for the update (0 = all); default 3000
+  // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan; 1000 kept the drift of the
+  // paper analogs at 0.01-0.06 % (vs 0.02-0.07 % with 3000) at under half the cost (winta bench lio).
+  int max_registration_points = 1000;  // [-] evenly thinned to at most this many for the update (0 = all); default 1000
   double point_sigma_m = 0.05;         // [m] std of one point-to-plane residual; default 0.05
   double degeneracy_min_eig = 5.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 5
   double degeneracy_project_eig = 5.0; // [-] pose directions with info eigenvalue (sum h h^T) below this are

@@ -1,5 +1,5 @@
 #pragma once
-// Wall-clock split of the LIO's work (steady_clock), accumulated over all processed scans.
+// CPU-time split of the LIO's work (the calling thread's CPU clock, thread_cpu_clock.h), accumulated over all processed scans.
 #include <cstdint>
 
 namespace winta::est {

@@ -94,7 +94,11 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
   const Eigen::Vector3i v(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
                           static_cast<int>(std::floor(s.z())));
 
-  auto visit = [&](int dx, int dy, int dz) {
+  // Visits one neighbour voxel unless it cannot hold a point nearer than the current k-th best
+  // (box_d2 = squared distance from q to the voxel's box): the nearest voxels are visited first,
+  // so most far voxels are skipped without touching their points.
+  auto visit = [&](int dx, int dy, int dz, float box_d2) {
+    if (found == k && box_d2 >= best_d2[k - 1]) return;
     const std::int32_t slot = index_.find(pack_voxel_key(v.x() + dx, v.y() + dy, v.z() + dz));
     if (slot == FlatKeyIndex::kEmpty) return;
     const int count = counts_[static_cast<std::size_t>(slot)];
@@ -113,27 +117,49 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
       best_p[pos] = block[j];
     }
   };
+  // Fractional position of q inside its voxel, in voxel units [0, 1).
+  const Eigen::Vector3f f = s - v.cast<float>();
+  const float voxel2 = 1.0f / (inv_voxel_ * inv_voxel_);
+  // Squared distance from q to the neighbour voxel at offset (dx, dy, dz), dx etc. in {-1, 0, 1}.
+  auto box_d2 = [&](int dx, int dy, int dz) {
+    auto axis = [](int d, float fr) { return d < 0 ? fr * fr : (d > 0 ? (1.0f - fr) * (1.0f - fr) : 0.0f); };
+    return (axis(dx, f.x()) + axis(dy, f.y()) + axis(dz, f.z())) * voxel2;
+  };
 
   switch (opt_.neighbours) {
-    case NeighbourVoxels::Centre7:
-      visit(0, 0, 0);
-      visit(1, 0, 0), visit(-1, 0, 0), visit(0, 1, 0), visit(0, -1, 0), visit(0, 0, 1), visit(0, 0, -1);
-      break;
-    case NeighbourVoxels::Octant8: {
-      // step towards the nearer face on each axis
-      const int sx = (s.x() - static_cast<float>(v.x()) < 0.5f) ? -1 : 1;
-      const int sy = (s.y() - static_cast<float>(v.y()) < 0.5f) ? -1 : 1;
-      const int sz = (s.z() - static_cast<float>(v.z()) < 0.5f) ? -1 : 1;
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int c = 0; c < 2; ++c) visit(a * sx, b * sy, c * sz);
+    case NeighbourVoxels::Centre7: {
+      visit(0, 0, 0, 0.0f);
+      const int off[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+      for (const auto& o : off) visit(o[0], o[1], o[2], box_d2(o[0], o[1], o[2]));
       break;
     }
-    case NeighbourVoxels::Full27:
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz) visit(dx, dy, dz);
+    case NeighbourVoxels::Octant8: {
+      // step towards the nearer face on each axis; visit the 7 others in order of box distance
+      const int sx = (f.x() < 0.5f) ? -1 : 1;
+      const int sy = (f.y() < 0.5f) ? -1 : 1;
+      const int sz = (f.z() < 0.5f) ? -1 : 1;
+      visit(0, 0, 0, 0.0f);
+      std::array<std::pair<float, int>, 7> order;
+      for (int m = 1; m < 8; ++m) {
+        const int a = m & 1, b = (m >> 1) & 1, c = (m >> 2) & 1;
+        order[static_cast<std::size_t>(m - 1)] = {box_d2(a * sx, b * sy, c * sz), m};
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [d2, m] : order) visit((m & 1) * sx, ((m >> 1) & 1) * sy, ((m >> 2) & 1) * sz, d2);
       break;
+    }
+    case NeighbourVoxels::Full27: {
+      visit(0, 0, 0, 0.0f);
+      std::array<std::pair<float, int>, 26> order;
+      std::size_t n = 0;
+      for (int m = 0; m < 27; ++m) {
+        if (m == 13) continue;  // the centre voxel
+        order[n++] = {box_d2(m % 3 - 1, (m / 3) % 3 - 1, m / 9 - 1), m};
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [d2, m] : order) visit(m % 3 - 1, (m / 3) % 3 - 1, m / 9 - 1, d2);
+      break;
+    }
   }
   out->assign(best_p.begin(), best_p.begin() + found);
   out_d2->assign(best_d2.begin(), best_d2.begin() + found);

@@ -21,6 +21,7 @@ std::vector<std::string> EstimatorOptions::validate() const {
   if (!(gnss_nis_gate >= 0.0)) bad.push_back("gnss_nis_gate must be >= 0 (0 = off)");
   positive(zupt_sigma_mps, "zupt_sigma_mps");
   positive(zupt_rate_hz, "zupt_rate_hz");
+  if (!(nhc_sigma_mps >= 0.0) || !std::isfinite(nhc_sigma_mps)) bad.push_back("nhc_sigma_mps must be >= 0");
   positive(lio_velocity_sigma_mps, "lio_velocity_sigma_mps");
   positive(lio_update_rate_hz, "lio_update_rate_hz");
   if (!(course_min_speed_mps >= 0.0)) bad.push_back("course_min_speed_mps must be >= 0");

@@ -31,6 +31,13 @@ struct EstimatorOptions {
   double zupt_sigma_mps = 0.01;            // per-axis sigma [m/s]. Default 0.01.
   double zupt_rate_hz = 10.0;              // [Hz]. Default 10.
 
+  // --- non-holonomic constraint (land vehicles; all fused methods alike) ---
+  // Body lateral and vertical velocity = 0 with this per-axis sigma, applied at zupt_rate_hz
+  // after the static start; 0 = off [m/s]. Default 0 (KF-GINS has no NHC). Needs body x
+  // along the vehicle's forward axis. It bounds the tilt-driven drift of a vibrating
+  // consumer IMU in GNSS outages (tools/app/replay_notes.md).
+  double nhc_sigma_mps = 0.0;
+
   // --- LIO relative-motion updates (baseline, winta_*) ---
   double lio_velocity_sigma_mps = 0.05;    // per-axis sigma of the LIO body velocity R_l_b^T v_l [m/s]. Default 0.05.
   double lio_update_rate_hz = 10.0;        // at most this many LIO updates per second [Hz]. Default 10.

@@ -14,7 +14,7 @@
 namespace winta::est::detail {
 namespace {
 
-enum class EvType : int { Zupt = 0, Gnss = 1, Lio = 2, Output = 3 };  // order at equal times
+enum class EvType : int { Zupt = 0, Gnss = 1, Lio = 2, Output = 3, Nhc = 4 };  // order at equal times
 struct Ev {
   double t_s;
   EvType type;
@@ -29,6 +29,21 @@ double status_scale(const EstimatorOptions& o, GnssStatus s) {
     case GnssStatus::Dgps: return o.sigma_scale_dgps;
     default: return o.sigma_scale_single;
   }
+}
+
+// Non-holonomic constraint: body lateral and vertical velocity are zero (a land vehicle neither
+// slides sideways nor leaves the road). v_b = C^T v: H rows 1-2 of [C^T (V), C^T [v x] (PHI)],
+// the same linearisation as ErrorStateEkf::update_body_velocity, without the forward row.
+UpdateResult update_nhc(ErrorStateEkf& ekf, double sigma_mps) {
+  const NavState& x = ekf.nav();
+  const Eigen::Matrix3d Ct = x.q_n_b.toRotationMatrix().transpose();
+  const Eigen::Vector3d v_b = Ct * x.v_n_mps;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, ekf.dim());
+  H.block<2, 3>(0, V_ID) = Ct.bottomRows<2>();
+  H.block<2, 3>(0, PHI_ID) = (Ct * skew(x.v_n_mps)).bottomRows<2>();
+  const Eigen::VectorXd y = -v_b.tail<2>();
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(2, 2) * sigma_mps * sigma_mps;
+  return ekf.update(y, H, R);
 }
 
 PoseSample pose_from(const ErrorStateEkf& ekf) {
@@ -89,6 +104,14 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
   if (o.zupt_static_start && init.static_start.found)
     for (double t = t0 + 1.0 / o.zupt_rate_hz; t <= init.static_start.t_end_s + kEps; t += 1.0 / o.zupt_rate_hz)
       evs.push_back({t, EvType::Zupt, 0});
+  if (o.nhc_sigma_mps > 0.0) {
+    const double t_nhc0 = init.static_start.found ? std::max(t0, init.static_start.t_end_s) : t0;
+    for (double k = 1.0;; k += 1.0) {
+      const double t = t_nhc0 + k / o.zupt_rate_hz;
+      if (t > t_last + kEps) break;
+      evs.push_back({t, EvType::Nhc, 0});
+    }
+  }
   std::vector<double> gnss_times;
   for (std::size_t i = 0; i < in.gnss.size(); ++i) {
     const double t = in.gnss[i].t_s;
@@ -129,7 +152,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
     }
   }
 
-  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_zupt = 0, n_heading = 0;
+  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_zupt = 0, n_heading = 0, n_nhc = 0;
   double last_lio_update_t = -1e300;
   std::size_t e = 0;
   for (const ImuSample& s : in.imu) {
@@ -155,6 +178,9 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
       switch (ev.type) {
         case EvType::Zupt:
           if (ekf.update_zero_velocity(o.zupt_sigma_mps).applied) ++n_zupt;
+          break;
+        case EvType::Nhc:
+          if (started && update_nhc(ekf, o.nhc_sigma_mps).applied) ++n_nhc;
           break;
         case EvType::Lio: {
           const OdometrySample& l = in.lio[ev.index];
@@ -190,6 +216,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
           if (winta) {
             FilterFeedback fb;
             fb.gyro_bias_b_rad_s = ekf.imu_errors().gyro_bias_b_rad_s;
+            fb.yaw_sigma_rad = std::sqrt(ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
             const std::optional<HeadingObservation> obs = winta->add_gnss(g, fb, &r.events);
             if (obs && started) {
               const double yaw_before = yaw_from_quat(ekf.nav().q_n_b);
@@ -234,6 +261,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
                 {"gyro_bias_x_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.x() * kRadToDeg * 3600.0},
                 {"gyro_bias_y_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.y() * kRadToDeg * 3600.0},
                 {"gyro_bias_z_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.z() * kRadToDeg * 3600.0}};
+  if (o.nhc_sigma_mps > 0.0) sum.values["nhc_updates"] = n_nhc;  // absent when off: outputs unchanged
   r.events.push_back(sum);
   return r;
 }

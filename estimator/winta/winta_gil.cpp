@@ -194,12 +194,29 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
   const double sigma_hat = a.residual_rms_h_m * std::sqrt(n / (2.0 * n - 3.0));
   const double scale = sigma_rep2 > 0.0 ? std::max(1.0, sigma_hat / std::sqrt(sigma_rep2)) : 1.0;
   const HeadingSigma hs = heading_sigma(a.residual_rms_m, a.yaw_sigma_pred_rad * scale, options_);
+  // re-used GNSS information: inject only what the filter lacks (math.md)
+  const InjectionDecision dec = decide_injection(hs.injected_rad, feedback.yaw_sigma_rad, options_);
+  if (!dec.inject) {
+    // the filter already knows the yaw at least as well as this window: the startup/recovery
+    // objective is met, so leave startup/recovery without pulling the filter by the window's noise
+    log_event(log, t_s, "reject",
+              {{"state", state_value},
+               {"sigma_deg", hs.injected_rad * kRadToDeg},
+               {"filter_sigma_deg", feedback.yaw_sigma_rad * kRadToDeg},
+               {"sigma_ratio", dec.sigma_ratio},
+               {"psi_deg", a.yaw_rad * kRadToDeg}},
+              "not_informative");
+    set_state(TriggerState::Steady, t_s, log);
+    return std::nullopt;
+  }
   HeadingObservation obs;
   obs.t_s = t_s;
   obs.yaw_rad = body_yaw_rad(a.yaw_rad, pairs.back().q_l_b);  // LIO attitude compensated to t_i
-  obs.sigma_rad = hs.injected_rad;
+  obs.sigma_rad = dec.sigma_rad;
   log_event(log, t_s, "heading_obs",
             {{"state", state_value},
+             {"sigma_window_deg", hs.injected_rad * kRadToDeg},
+             {"filter_sigma_deg", feedback.yaw_sigma_rad * kRadToDeg},
              {"yaw_deg", obs.yaw_rad * kRadToDeg},
              {"sigma_deg", obs.sigma_rad * kRadToDeg},
              {"sigma_psi_deg", hs.sigma_psi_rad * kRadToDeg},

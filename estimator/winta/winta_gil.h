@@ -27,6 +27,7 @@ namespace winta::est {
 // What the filter tells WinTA-GIL about its current state (Eq. 6 needs the gyro bias).
 struct FilterFeedback {
   Eigen::Vector3d gyro_bias_b_rad_s = Eigen::Vector3d::Zero();  // estimated gyro bias, body FRD [rad/s]
+  double yaw_sigma_rad = 0.0;  // the filter's current yaw 1-sigma [rad]; <= 0 = unknown (no gate, no discount)
 };
 
 // Absolute yaw of the body (IMU, FRD) frame in n (NED) at t_s, to inject into the EKF.

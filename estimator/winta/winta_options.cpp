@@ -34,6 +34,8 @@ std::vector<std::string> WintaOptions::validate() const {
   need(pos(sigma_psi_min_rad), "sigma_psi_min_rad: must be > 0 [rad]");
   need(std::isfinite(injection_weight) && injection_weight > 0.0 && injection_weight <= 1.0,
        "injection_weight: must be in (0, 1]");
+  need(std::isfinite(informative_sigma_ratio) && informative_sigma_ratio >= 0.0,
+       "informative_sigma_ratio: must be >= 0 (0 = no gate) [-]");
   need(!method.empty(), "method: must not be empty");
   return bad;
 }

@@ -55,6 +55,13 @@ struct WintaOptions {
   bool geometric_sigma_floor = true;    // also floor sigma_psi at the weighted-LS yaw sigma of the window geometry. Default true.
   double injection_weight = 1.0;        // w in (0, 1]: injected information scaled by w, sigma = sigma_psi/sqrt(w);
                                         // 0.5 = `half_weight` ablation. Default 1.0.
+  // The window re-uses GNSS epochs the EKF has already fused, so the window yaw and the filter yaw
+  // are correlated (math.md, "Re-used GNSS information"). Paper behaviour (independent Eq. 12
+  // observation, always injected): discount_reused_gnss = false, informative_sigma_ratio = 0.
+  bool discount_reused_gnss = true;     // inject only the information the filter lacks: 1/s'^2 = 1/s^2 - 1/P_yaw
+                                        // (shared part assumed maximal); never inject when s >= sqrt(P_yaw). Default true.
+  double informative_sigma_ratio = 0.8; // inject only when sigma (after the weight) <= this * the filter's yaw sigma;
+                                        // 0 = no gate [-]. Default 0.8.
 
   // --- Logging ---
   std::string method = "winta_gil";     // method name written into every Event (set by the runner for ablations).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/random.h"
+#include "core/rotation.h"
 
 namespace winta::sim {
 namespace {
@@ -189,6 +190,48 @@ void build_tunnel(const WorldOptions& o, Rng& rng, WorldLayout& out) {
   add_poles(sink, t1 + 2.0, 0.0, half, 0.0, road_half, o.setback_m, o.pole_spacing_m);
 }
 
+// A drivable box whose top face runs from (x0, 0, z0) to (x1, 0, z1) across the road (y = 0),
+// thickness_m deep below that face: a ramp when z0 != z1 (pitch = atan of the grade).
+GeometryItem drivable_slab(double x0, double z0, double x1, double z1, double width_m, double thickness_m,
+                           const char* label) {
+  const double run = x1 - x0, rise = z1 - z0;
+  const double pitch = std::atan2(rise, run);
+  GeometryItem g;
+  g.type = "box";
+  g.size_x_m = std::hypot(run, rise);
+  g.size_y_m = width_m;
+  g.size_z_m = thickness_m;
+  g.pitch_deg = pitch * kRadToDeg;
+  // centre = top-face midpoint minus half the thickness along the tilted box z axis (-sin, 0, cos)
+  g.x_m = 0.5 * (x0 + x1) + 0.5 * thickness_m * std::sin(pitch);
+  g.y_m = 0.0;
+  g.z_m = 0.5 * (z0 + z1) - 0.5 * thickness_m * std::cos(pitch);
+  g.drivable = true;
+  g.label = label;
+  return g;
+}
+
+void build_hill(const WorldOptions& o, Rng& rng, WorldLayout& out) {
+  ItemSink sink{&out.items};
+  const double half = 0.5 * o.street_length_m, hw = 0.5 * o.street_width_m;
+  out.has_road = true;
+  out.road = {-half, half, 0.0, o.street_width_m, 0.0, 0.0};
+  out.min_x_m = -half;
+  out.max_x_m = half;
+  out.min_y_m = -hw;
+  out.max_y_m = hw;
+  // up-ramp, flat top, down-ramp centred on x = 0; the slabs reach 1 m below the ramp surface
+  // (the ramps' lower ends dip under the ground plane, so the wheels roll straight onto them)
+  const double h = o.hill_height_m, run = h / o.hill_grade, top = o.hill_top_length_m;
+  const double a = -(run + 0.5 * top), b = 0.5 * top;
+  sink.add(drivable_slab(a, 0.0, a + run, h, o.street_width_m, 1.0, "hill_ramp_up"));
+  if (top > 0.0) sink.add(drivable_slab(-0.5 * top, h, b, h, o.street_width_m, h, "hill_top"));
+  sink.add(drivable_slab(b, h, b + run, 0.0, o.street_width_m, 1.0, "hill_ramp_down"));
+  add_road_buildings(sink, rng, -half, half, 1e9, -1e9, hw, o.setback_m, o.building_height_min_m,
+                     o.building_height_max_m);
+  add_poles(sink, -half, 0.0, half, 0.0, hw, o.setback_m, o.pole_spacing_m);
+}
+
 }  // namespace
 
 WorldLayout build_layout(const WorldOptions& options) {
@@ -209,6 +252,8 @@ WorldLayout build_layout(const WorldOptions& options) {
     build_canyon(options, rng, out);
   } else if (options.type == "tunnel") {
     build_tunnel(options, rng, out);
+  } else if (options.type == "hill") {
+    build_hill(options, rng, out);
   } else {  // open_field, empty: ground only
     out.min_x_m = out.min_y_m = -options.field_half_size_m;
     out.max_x_m = out.max_y_m = options.field_half_size_m;

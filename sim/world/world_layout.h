@@ -17,7 +17,7 @@ struct StreetGrid {
   double street_width_m = 0.0;
 };
 
-// One straight road along east at y = y_m from x0_m to x1_m ("street_canyon", "tunnel").
+// One straight road along east at y = y_m from x0_m to x1_m ("street_canyon", "tunnel", "hill").
 struct StraightRoad {
   double x0_m = 0.0, x1_m = 0.0, y_m = 0.0, width_m = 0.0;
   double roof_x0_m = 0.0, roof_x1_m = 0.0;  // "tunnel": roofed section (equal when none)
@@ -39,6 +39,6 @@ struct WorldLayout {
 // and seed -> identical layout. Procedural geometry is capped at kMaxProceduralGeoms items.
 WorldLayout build_layout(const WorldOptions& options);
 
-inline constexpr int kMaxProceduralGeoms = 280;
+inline constexpr int kMaxProceduralGeoms = 1500;
 
 }  // namespace winta::sim

@@ -16,6 +16,7 @@ const char* rgba_for(const std::string& label) {
   if (label == "tree_trunk") return "0.4 0.25 0.1 1";
   if (label == "tree_crown") return "0.2 0.6 0.2 1";
   if (label.rfind("tunnel", 0) == 0) return "0.5 0.5 0.5 1";
+  if (label.rfind("hill", 0) == 0) return "0.4 0.4 0.35 1";
   return "0.6 0.5 0.4 1";
 }
 
@@ -38,17 +39,27 @@ WorldMjcf world_mjcf(const WorldLayout& layout, bool collide_with_vehicle) {
   } else {
     out.geoms += std::string("    <body name=\"ground\">") + buf + "</body>\n";
   }
+  // Drivable items (ramps) always collide with the vehicle and sit on their own static body at
+  // the origin (world-frame poses), so route checks, which look at world-body geoms only, skip them.
+  std::string drivable;
   std::map<std::string, std::string> mesh_dirs;  // vfs_name -> directory
   for (std::size_t i = 0; i < layout.items.size(); ++i) {
     const GeometryItem& g = layout.items[i];
     const double half_yaw = 0.5 * g.yaw_deg * kDegToRad;
     const std::string name = (g.label.empty() ? std::string("geom") : g.label) + "_" + std::to_string(i);
     if (g.type == "box") {
+      // q = q_z(yaw) * q_y(-pitch): a positive pitch raises the box's +x end (ENU z up)
+      const double half_pitch = -0.5 * g.pitch_deg * kDegToRad;
+      const double cz = std::cos(half_yaw), sz = std::sin(half_yaw), cy = std::cos(half_pitch), sy = std::sin(half_pitch);
       std::snprintf(buf, sizeof(buf),
-                    "    <geom name=\"%s\" type=\"box\" pos=\"%.4f %.4f %.4f\" quat=\"%.9f 0 0 %.9f\" size=\"%.4f %.4f %.4f\" "
+                    "    <geom name=\"%s\" type=\"box\" pos=\"%.4f %.4f %.4f\" quat=\"%.9f %.9f %.9f %.9f\" size=\"%.4f %.4f %.4f\" "
                     "contype=\"0\" conaffinity=\"%d\" rgba=\"%s\"/>\n",
-                    name.c_str(), g.x_m, g.y_m, g.z_m, std::cos(half_yaw), std::sin(half_yaw), 0.5 * g.size_x_m,
-                    0.5 * g.size_y_m, 0.5 * g.size_z_m, affinity, rgba_for(g.label));
+                    name.c_str(), g.x_m, g.y_m, g.z_m, cz * cy, -sz * sy, cz * sy, sz * cy, 0.5 * g.size_x_m,
+                    0.5 * g.size_y_m, 0.5 * g.size_z_m, g.drivable ? 1 : affinity, rgba_for(g.label));
+      if (g.drivable) {
+        drivable += buf;
+        continue;
+      }
     } else if (g.type == "cylinder") {
       std::snprintf(buf, sizeof(buf),
                     "    <geom name=\"%s\" type=\"cylinder\" pos=\"%.4f %.4f %.4f\" size=\"%.4f %.4f\" "
@@ -79,6 +90,7 @@ WorldMjcf world_mjcf(const WorldLayout& layout, bool collide_with_vehicle) {
     }
     out.geoms += buf;
   }
+  if (!drivable.empty()) out.geoms += "    <body name=\"drivable\">\n" + drivable + "    </body>\n";
   return out;
 }
 

@@ -8,8 +8,8 @@ std::vector<std::string> WorldOptions::validate() const {
     if (!ok) errors.push_back(message);
   };
   need(type == "city" || type == "street_canyon" || type == "campus" || type == "tunnel" ||
-           type == "open_field" || type == "empty",
-       "world.type must be city|street_canyon|campus|tunnel|open_field|empty (got '" + type + "')");
+           type == "hill" || type == "open_field" || type == "empty",
+       "world.type must be city|street_canyon|campus|tunnel|hill|open_field|empty (got '" + type + "')");
   need(blocks_x >= 1 && blocks_x <= 8, "world.blocks_x must be in [1, 8]");
   need(blocks_y >= 1 && blocks_y <= 8, "world.blocks_y must be in [1, 8]");
   need(block_size_m >= 10.0, "world.block_size_m must be >= 10");
@@ -28,6 +28,13 @@ std::vector<std::string> WorldOptions::validate() const {
        "world.tunnel_length_m must be in [10, street_length_m - 40]");
   need(tunnel_width_m >= 4.0, "world.tunnel_width_m must be >= 4");
   need(tunnel_height_m >= 3.0, "world.tunnel_height_m must be >= 3");
+  need(hill_height_m > 0.0 && hill_height_m <= 20.0, "world.hill_height_m must be in (0, 20]");
+  need(hill_grade > 0.0 && hill_grade <= 0.3, "world.hill_grade must be in (0, 0.3]");
+  need(hill_top_length_m >= 0.0, "world.hill_top_length_m must be >= 0");
+  if (type == "hill" && hill_height_m > 0.0 && hill_grade > 0.0) {
+    need(2.0 * hill_height_m / hill_grade + hill_top_length_m <= street_length_m - 40.0,
+         "world.street_length_m must exceed the hill (2 hill_height_m / hill_grade + hill_top_length_m) by 40 m");
+  }
   need(field_half_size_m >= 20.0, "world.field_half_size_m must be >= 20");
   for (std::size_t i = 0; i < extra.size(); ++i) {
     const GeometryItem& g = extra[i];
@@ -37,6 +44,7 @@ std::vector<std::string> WorldOptions::validate() const {
       need(!g.mesh_file.empty(), at + ".mesh_file is required for a mesh");
       need(g.mesh_scale > 0.0, at + ".mesh_scale must be > 0");
     } else {
+      need(g.pitch_deg == 0.0 || g.type == "box", at + ".pitch_deg is for boxes only");
       need(g.size_x_m > 0.0 && g.size_z_m > 0.0 && (g.type == "cylinder" || g.size_y_m > 0.0),
            at + ".size_* must be > 0");
     }

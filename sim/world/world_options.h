@@ -18,13 +18,16 @@ struct GeometryItem {
   double size_y_m = 1.0;          // box: full width along its local y [m]; unused for cylinder
   double size_z_m = 1.0;          // box/cylinder: full height [m]
   double yaw_deg = 0.0;           // rotation about up (ENU z), counter-clockwise from east [deg]
+  double pitch_deg = 0.0;         // box only: then about the item's own y axis; > 0 raises its +x end [deg]
+  bool drivable = false;          // the vehicle drives on it (ramps): always collides with the
+                                  // vehicle, sits on the static "ground" body, route checks ignore it
   std::string mesh_file;          // "mesh": path to an STL or OBJ file (MuJoCo 2.2.2 loads both)
   double mesh_scale = 1.0;        // "mesh": uniform scale applied to the file's vertices
   std::string label;              // free text ("building", "tree", "pole", "tunnel", ...) for debugging
 };
 
 struct WorldOptions {
-  std::string type = "city";      // "city" | "street_canyon" | "campus" | "tunnel" | "open_field" | "empty"
+  std::string type = "city";      // "city" | "street_canyon" | "campus" | "tunnel" | "hill" | "open_field" | "empty"
   std::uint64_t seed = 1;         // layout seed (the World random stream derives from it)
 
   // Street grid (city, campus).
@@ -50,6 +53,12 @@ struct WorldOptions {
   double tunnel_length_m = 120.0;   // roofed section length [m]
   double tunnel_width_m = 10.0;     // inner width wall to wall [m]
   double tunnel_height_m = 6.0;     // inner clear height [m]
+
+  // Hill: the straight street of street_length_m (buildings along it, like the canyon) over a
+  // hill in its middle: up-ramp, flat top, down-ramp, all drivable boxes.
+  double hill_height_m = 2.0;       // height of the flat top above the ground [m]
+  double hill_grade = 0.08;         // rise over run of both ramps [-] (0.08 = 8 %)
+  double hill_top_length_m = 15.0;  // length of the flat top along the road [m]
 
   // Open field: the drivable square half-size [m] (also used for "empty").
   double field_half_size_m = 150.0;

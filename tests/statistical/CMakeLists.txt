@@ -14,6 +14,6 @@ endforeach()
 # expects failure. The moment the method or the filter changes so that the claim holds, these
 # tests start "failing" and the expectation must be flipped here and in results/README.md.
 #   winta_vs_baseline: startup gain 0.0006 deg (p 0.0096), recovery -15 % with p 0.0115 > 0.01.
-#   nees: heading NEES 0.22-0.29 < 0.318 (the EKF's yaw covariance is pessimistic by ~2x in sigma);
-#         position NEES is inside its bounds.
-set_tests_properties(statistical_paper_winta_vs_baseline statistical_paper_nees PROPERTIES WILL_FAIL TRUE)
+# (nees failed in session 1 — heading NEES 0.22-0.29 < 0.318 — and passes since the gyro-bias covariance of
+#  the static initialisation and the presets' IMU noise model were fixed: 0.37-0.54, see estimator/docs/math.md.)
+set_tests_properties(statistical_paper_winta_vs_baseline PROPERTIES WILL_FAIL TRUE)

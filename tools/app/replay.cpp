@@ -11,7 +11,10 @@
 #include "estimator/methods/method_id.h"
 #include "estimator/methods/run_method.h"
 #include "io/atomic_file.h"
+#include "estimator/lio/lidar_inertial_odometry.h"
+#include "io/input_error.h"
 #include "io/kfgins.h"
+#include "io/pcd_directory.h"
 #include "io/rtklib_pos.h"
 #include "io/rtklibexplorer_log.h"
 #include "io/tum.h"
@@ -267,6 +270,25 @@ json method_metrics(const ReplayDescription& d, const ReplayResult& r, const est
 
 }  // namespace
 
+std::vector<OdometrySample> run_lio_on_pcd(const ReplayDescription& d, const std::vector<ImuSample>& imu,
+                                           double pcd_t0_s) {
+  const std::vector<io::PcdScanFile> files = io::list_pcd_scans(d.source.pcd_dir, d.source.pcd_times);
+  est::LidarInertialOdometry lio(d.estimator.lio, d.mounting);
+  std::vector<OdometrySample> out;
+  std::size_t next_imu = 0;
+  double t_prev = -std::numeric_limits<double>::infinity();
+  for (const auto& f : files) {
+    const LidarScan scan = io::read_pcd_scan(f, pcd_t0_s);
+    if (!(scan.t_start_s > t_prev))
+      throw io::InputError(f.path, 0, "expected scan start times to increase, found " + std::to_string(scan.t_start_s) +
+                                          " s after " + std::to_string(t_prev) + " s");
+    t_prev = scan.t_start_s;
+    while (next_imu < imu.size() && imu[next_imu].t_s <= scan.t_end_s + 1e-9) lio.add_imu(imu[next_imu++]);
+    if (auto o = lio.add_scan(scan)) out.push_back(*o);
+  }
+  return out;
+}
+
 ReplayData load_replay_data(const ReplayDescription& d) {
   ReplayData data = d.source.format == "kfgins" ? load_kfgins(d) : load_rtklibexplorer(d);
   if (d.real_log.accel_scale_correction != 1.0)
@@ -280,6 +302,11 @@ ReplayData load_replay_data(const ReplayDescription& d) {
     data.lio = io::read_tum_odometry(d.source.odometry_tum, o);
   }
   if (data.imu.empty()) throw ScenarioError(d.file, "/source/imu", "an IMU file with samples", "none");
+  if (!d.source.pcd_dir.empty()) {
+    data.lio = run_lio_on_pcd(d, data.imu, d.source.pcd_t0_s.value_or(data.file_time_of_t0_s));
+    data.lio_from_pcd = true;
+    data.info["lio_outputs_from_pcd"] = data.lio.size();
+  }
   if (data.gnss.empty()) throw ScenarioError(d.file, "/source", "GNSS epochs", "none");
   return data;
 }
@@ -320,7 +347,7 @@ ReplayResult execute_replay(const ReplayDescription& d, ReplayData data) {
     m.name = name;
     if (needs_lio(name) && input.lio.empty()) {
       m.applicable = false;
-      m.note = "needs LiDAR odometry; the replay has no odometry source";
+      m.note = "needs LiDAR odometry; the replay has no odometry source (source.odometry_tum or source.pcd_dir)";
       m.metrics = {{"applicable", 0}, {"note", m.note}};
       r.methods.push_back(std::move(m));
       continue;
@@ -345,6 +372,20 @@ void write_replay_outputs(const std::string& dir, const ReplayDescription& d, co
   tum.with_covariance = true;
   for (const auto& m : r.methods)
     if (m.applicable) io::write_tum(dir + "/" + m.name + ".tum", m.result.trajectory, tum);
+  if (r.data.lio_from_pcd) {
+    // The LIO's own trajectory: body b in its local frame l (gravity-aligned, z down, yaw 0 and
+    // origin at the start pose), replay time.
+    Trajectory lio;
+    for (const auto& o : r.data.lio) {
+      PoseSample p;
+      p.t_s = o.t_s;
+      p.p_n_m = o.p_l_m;
+      p.q_n_b = o.q_l_b;
+      p.has_attitude = true;
+      lio.samples.push_back(p);
+    }
+    io::write_tum(dir + "/lio.tum", lio);
+  }
 
   json metrics = json::object();
   json outages = json::array();

@@ -35,7 +35,8 @@ namespace winta::app {
 struct ReplayData {
   std::vector<ImuSample> imu;
   std::vector<GnssSample> gnss;        // every epoch of the log (before outages)
-  std::vector<OdometrySample> lio;     // external LIO (may be empty)
+  std::vector<OdometrySample> lio;     // external LIO, or winta's LIO on source.pcd_dir (may be empty)
+  bool lio_from_pcd = false;           // lio was computed here from PCD scans (written as lio.tum)
   TruthTrajectory truth;               // only with a .nav truth
   bool has_truth = false;
   Geodetic origin;                     // origin of n
@@ -43,8 +44,15 @@ struct ReplayData {
   nlohmann::json info = nlohmann::json::object();  // decoding facts (rows dropped, time map, ...)
 };
 
-// Reads the files of `d`. Throws io::InputError / ScenarioError on bad files.
+// Reads the files of `d` (and runs winta's LIO over source.pcd_dir). Throws io::InputError /
+// ScenarioError on bad files.
 ReplayData load_replay_data(const ReplayDescription& d);
+
+// winta's LIO over PCD scans (io/pcd_directory.h) with the IMU, exactly as `winta run` feeds it
+// (every IMU sample up to a scan's end before the scan). Scans are read one at a time.
+// pcd_t0_s: time of replay t = 0 on the scans' clock.
+std::vector<OdometrySample> run_lio_on_pcd(const ReplayDescription& d, const std::vector<ImuSample>& imu,
+                                           double pcd_t0_s);
 
 struct ReplayMethod {
   std::string name;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/scenario_error.h"
+#include "core/rotation.h"
 
 namespace winta::app {
 using nlohmann::json;
@@ -20,6 +21,9 @@ void bind_source(Binder& b, ReplaySource& s) {
   b.field("gnss_pos", s.gnss_pos, {}, "RTKLIB .pos receiver solution");
   b.field("truth_nav", s.truth_nav, {}, "optional KF-GINS .nav truth (kfgins)");
   b.field("odometry_tum", s.odometry_tum, {}, "optional external LIO trajectory (TUM, FLU world and body)");
+  b.field("pcd_dir", s.pcd_dir, {}, "optional directory of PCD scans for winta's LIO (one file per sweep)");
+  b.field("pcd_times", s.pcd_times, {}, "optional times file of the PCD scans: <file> <t_start> [<t_end>] per line");
+  b.field("pcd_t0_s", s.pcd_t0_s, {}, "replay t = 0 on the PCD clock [s]; null = file_time_of_t0_s (scans on the IMU clock)");
   b.field("file_time_of_t0_s", s.file_time_of_t0_s, {}, "kfgins: file time of replay t = 0 [s]; null = first GNSS epoch");
   b.field("gps_week", s.gps_week, between(0, 10000), "kfgins: GPS week of the files");
 }
@@ -37,9 +41,10 @@ void bind_real_log(Binder& b, RealLogSection& r) {
   b.field("gnss_round_time_to_s", r.gnss_round_time_to_s, kNonNeg, "round GNSS stamps to this grid [s]; 0 = off");
 }
 
-void bind_mounting(Binder& b, Mounting& m) {
-  b.field("p_b_antenna_m", m.p_b_antenna_m, "GNSS antenna in the body frame (FRD) [m]");
-  b.field("p_b_lidar_m", m.p_b_lidar_m, "LiDAR origin in the body frame (FRD) [m]");
+void bind_mounting(Binder& b, ReplayDescription& d) {
+  b.field("p_b_antenna_m", d.mounting.p_b_antenna_m, "GNSS antenna in the body frame (FRD) [m]");
+  b.field("p_b_lidar_m", d.mounting.p_b_lidar_m, "LiDAR origin in the body frame (FRD) [m]");
+  b.field("rpy_lidar_deg", d.lidar_rpy_deg, "LiDAR rotation on top of an upright forward mounting, LiDAR frame [deg]");
 }
 
 void bind_heading(Binder& b, ReplayHeading& h) {
@@ -86,7 +91,7 @@ void bind_replay(Binder& b, ReplayDescription& d) {
   b.field("origin_lat_deg", d.origin_lat_deg, between(-90.0, 90.0), "origin of n [deg]; null = first GNSS epoch");
   b.field("origin_lon_deg", d.origin_lon_deg, between(-180.0, 180.0), "origin of n [deg]; null = first GNSS epoch");
   b.field("origin_h_m", d.origin_h_m, between(-1000.0, 10000.0), "ellipsoidal height of the origin [m]");
-  b.object("mounting", d.mounting, bind_mounting, "lever arms");
+  b.object("mounting", d, bind_mounting, "lever arms and LiDAR rotation");
   b.object("initial_heading", d.initial_heading, bind_heading, "initial yaw of every fused method");
   b.object("gnss", d.outages, [](Binder& gb, std::vector<ReplayOutage>& o) {
     gb.array("outages", o, bind_outage, 0, "simulated GNSS outages [{start_s, duration_s}] from the first GNSS epoch");
@@ -104,6 +109,12 @@ ReplayDescription parse_replay_description(const ScenarioDocument& doc_in) {
   b.require("source");
   bind_replay(b, d);
   b.finish();
+  {
+    const Eigen::Vector3d r = d.lidar_rpy_deg * kDegToRad;
+    const Eigen::Matrix3d R_b_lidar = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal() *
+                                      quat_from_euler(r.x(), r.y(), r.z()).toRotationMatrix();
+    d.mounting.q_b_lidar = Eigen::Quaterniond(R_b_lidar).normalized();
+  }
 
   // Estimator: bound by the scenario bindings on a wrapper that keeps the pointers (/estimator/...).
   {
@@ -140,6 +151,14 @@ ReplayDescription parse_replay_description(const ScenarioDocument& doc_in) {
   resolve(s.gnss_pos, "gnss_pos");
   resolve(s.truth_nav, "truth_nav");
   resolve(s.odometry_tum, "odometry_tum");
+  resolve(s.pcd_dir, "pcd_dir");
+  resolve(s.pcd_times, "pcd_times");
+  if (!s.pcd_dir.empty() && !s.odometry_tum.empty())
+    throw ScenarioError(doc.source_of("/source/pcd_dir"), "/source/pcd_dir", "either pcd_dir or odometry_tum",
+                        "both given");
+  if (!s.pcd_times.empty() && s.pcd_dir.empty())
+    throw ScenarioError(doc.source_of("/source/pcd_times"), "/source/pcd_times", "a source.pcd_dir for the times file",
+                        "no pcd_dir");
   auto need = [&](const std::string& v, const char* key, const char* why) {
     if (v.empty()) throw ScenarioError(doc.source_of("/source"), std::string("/source/") + key, why, "absent");
   };

@@ -32,6 +32,14 @@ struct ReplaySource {
   std::string gnss_pos;   // RTKLIB .pos (rtklibexplorer: required; kfgins: alternative to gnss)
   std::string truth_nav;  // optional KF-GINS .nav truth (kfgins only): enables heading "truth" and truth metrics
   std::string odometry_tum;  // optional TUM trajectory of an external LIO (FLU world/body, e.g. FAST-LIO)
+  // Optional directory of PCD scans (one file per sweep, io/pcd_directory.h for the naming and
+  // time conventions): winta's LIO (estimator.lio options, mounting p_b_lidar_m / rpy_lidar_deg)
+  // runs on them with the IMU file, writes lio.tum and enables the LiDAR methods. Excludes odometry_tum.
+  std::string pcd_dir;
+  std::string pcd_times;     // optional times file of the PCD scans (`<file> <t_start> [<t_end>]`)
+  // Time of replay t = 0 on the PCD scans' clock [s]; null = file_time_of_t0_s (the scans are
+  // stamped on the IMU file's clock, the usual case; winta export writes them so).
+  std::optional<double> pcd_t0_s;
   // kfgins: file time [s] of replay time 0 (KF-GINS files use GPS seconds of week); null = first GNSS epoch.
   std::optional<double> file_time_of_t0_s;
   int gps_week = 0;        // kfgins: GPS week of the files (for the .nav truth, GPS seconds since 1980); default 0
@@ -76,7 +84,11 @@ struct ReplayDescription {
   ReplaySource source;
   RealLogSection real_log;
   std::optional<double> origin_lat_deg, origin_lon_deg, origin_h_m;  // origin of n; null = first GNSS epoch
-  Mounting mounting;                 // lever arms in b (FRD) [m]; q_b_lidar via odometry only
+  Mounting mounting;                 // lever arms in b (FRD) [m]; q_b_lidar from lidar_rpy_deg
+  // LiDAR (FLU) rotation on top of an upright forward mounting, in the LiDAR's own frame [deg]
+  // (mounting.rpy_lidar_deg; as a scenario's vehicle.rpy_v_lidar_deg with an unrotated IMU):
+  // q_b_lidar = diag(1, -1, -1) * R(roll, pitch, yaw). Default 0 (x forward, z up).
+  Eigen::Vector3d lidar_rpy_deg = Eigen::Vector3d::Zero();
   ReplayHeading initial_heading;
   std::vector<ReplayOutage> outages;  // simulated GNSS outages (epochs withheld, used as reference)
   EstimatorSection estimator;        // same keys as a scenario's `estimator`

@@ -32,6 +32,38 @@ Trajectory truth_as_trajectory(const TruthTrajectory& truth, double rate_hz) {
   return t;
 }
 
+Trajectory lio_as_trajectory(const std::vector<OdometrySample>& lio) {
+  Trajectory t;
+  t.method = "lio";
+  for (const auto& o : lio) {
+    PoseSample p;
+    p.t_s = o.t_s;
+    p.p_n_m = o.p_l_m;  // the LIO's own frame l (level, yaw 0 at start), not n
+    p.q_n_b = o.q_l_b;
+    p.v_n_mps = o.v_l_mps;
+    p.has_covariance = true;
+    p.cov_attitude_rad2 = o.cov_pose.topLeftCorner<3, 3>();
+    p.cov_position_m2 = o.cov_pose.bottomRightCorner<3, 3>();
+    t.samples.push_back(p);
+  }
+  return t;
+}
+
+namespace {
+// Per-scan health of the LIO: what the TUM file cannot carry.
+std::string lio_health_csv(const std::vector<OdometrySample>& lio) {
+  std::ostringstream os;
+  os << "t_s,degeneracy_min_eig,degenerate,trace_position_cov_m2\n";
+  char buf[128];
+  for (const auto& o : lio) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.6g,%d,%.6g\n", o.t_s, o.degeneracy_min_eig, o.degenerate ? 1 : 0,
+                  o.cov_pose.bottomRightCorner<3, 3>().trace());
+    os << buf;
+  }
+  return os.str();
+}
+}  // namespace
+
 void write_resolved_scenario(const std::string& dir, const Scenario& scenario) {
   io::write_file_atomic(dir + "/scenario.resolved.json", scenario_to_json(scenario).dump(2) + "\n");
 }
@@ -41,6 +73,10 @@ void write_run_outputs(const std::string& dir, const Scenario& scenario, const R
   tum.with_covariance = true;
   for (const auto& m : run.methods) io::write_tum(dir + "/" + m.name + ".tum", m.result.trajectory, tum);
   io::write_tum(dir + "/truth.tum", truth_as_trajectory(run.drive.truth, 50.0));
+  if (!run.lio.empty()) {
+    io::write_tum(dir + "/lio.tum", lio_as_trajectory(run.lio), tum);
+    io::write_file_atomic(dir + "/lio.csv", lio_health_csv(run.lio));
+  }
 
   json metrics = json::object();
   metrics["seed"] = run.seed;

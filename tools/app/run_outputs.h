@@ -20,5 +20,7 @@ void print_run_table(std::ostream& os, const RunResult& run);
 
 // Truth decimated to `rate_hz` as a Trajectory (for TUM export).
 Trajectory truth_as_trajectory(const TruthTrajectory& truth, double rate_hz);
+// The LIO trajectory in its own level frame l (written as lio.tum; positions/attitude are l, not n).
+Trajectory lio_as_trajectory(const std::vector<OdometrySample>& lio);
 
 }  // namespace winta::app

@@ -46,7 +46,7 @@ void bind_geometry(Binder& b, sim::GeometryItem& g) {
 }
 
 void bind_world(Binder& b, sim::WorldOptions& o) {
-  b.field("type", o.type, {"city", "street_canyon", "campus", "tunnel", "open_field", "empty"}, "procedural layout");
+  b.field("type", o.type, {"city", "street_canyon", "campus", "tunnel", "hill", "open_field", "empty"}, "procedural layout");
   b.field("seed", o.seed, "layout seed");
   b.field("blocks_x", o.blocks_x, between(1, 20), "blocks east-west (city, campus)");
   b.field("blocks_y", o.blocks_y, between(1, 20), "blocks north-south (city, campus)");
@@ -64,6 +64,9 @@ void bind_world(Binder& b, sim::WorldOptions& o) {
   b.field("tunnel_length_m", o.tunnel_length_m, between(5.0, 5000.0), "roofed section length [m]");
   b.field("tunnel_width_m", o.tunnel_width_m, between(3.0, 50.0), "tunnel inner width [m]");
   b.field("tunnel_height_m", o.tunnel_height_m, between(2.5, 30.0), "tunnel inner height [m]");
+  b.field("hill_height_m", o.hill_height_m, between(0.1, 20.0), "hill: flat top above the ground [m]");
+  b.field("hill_grade", o.hill_grade, between(0.005, 0.3), "hill: rise over run of both ramps [-]");
+  b.field("hill_top_length_m", o.hill_top_length_m, between(0.0, 1000.0), "hill: flat top length [m]");
   b.field("field_half_size_m", o.field_half_size_m, between(10.0, 5000.0), "open field half size [m]");
   b.array("geometry", o.extra, bind_geometry, 0, "explicit static geometry added to the layout");
 }
@@ -296,6 +299,8 @@ void bind_winta(Binder& b, est::WintaOptions& o) {
   b.field("sigma_psi_min_rad", o.sigma_psi_min_rad, kPos, "floor of sigma_psi [rad]");
   b.field("geometric_sigma_floor", o.geometric_sigma_floor, "floor sigma_psi at the window-geometry yaw sigma");
   b.field("injection_weight", o.injection_weight, between(1e-3, 1.0), "information scale of the injected heading [-]");
+  b.field("discount_reused_gnss", o.discount_reused_gnss, "inject only the yaw information the EKF lacks (off = paper)");
+  b.field("informative_sigma_ratio", o.informative_sigma_ratio, kNonNeg, "inject only if sigma <= ratio * EKF yaw sigma, 0 = off");
 }
 
 void bind_lio(Binder& b, est::LioOptions& o) {
@@ -307,7 +312,14 @@ void bind_lio(Binder& b, est::LioOptions& o) {
   b.field("map_voxel_m", o.map_voxel_m, between(0.05, 10.0), "map voxel [m]");
   b.field("map_max_points_per_voxel", o.map_max_points_per_voxel, between(1, 1000), "map voxel capacity");
   b.field("map_radius_m", o.map_radius_m, between(5.0, 10000.0), "local map radius [m]");
-  b.field("knn", o.knn, between(3, 20), "neighbours per plane fit");
+  b.field("map_min_point_spacing_m", o.map_min_point_spacing_m, kNonNeg, "minimum spacing of points in a map voxel [m]");
+  b.field("map_prune_travel_m", o.map_prune_travel_m, kPos, "prune the map after this much travel [m]");
+  b.field("knn", o.knn, between(3, 16), "neighbours per plane fit");
+  b.field("max_neighbour_dist_m", o.max_neighbour_dist_m, kPos, "reject a plane if the k-th neighbour is farther [m]");
+  b.field("plane_min_extent_m", o.plane_min_extent_m, kNonNeg, "neighbours' std along the 2nd principal axis [m]");
+  b.field("residual_gate", o.residual_gate, between(0.0, 1.0), "FAST-LIO residual score gate [-]");
+  b.field("max_registration_points", o.max_registration_points, between(0, 1000000), "points per registration, 0 = all");
+  b.field("degeneracy_project_eig", o.degeneracy_project_eig, kNonNeg, "pose directions with less information are left to the IMU [-]");
   b.field("plane_threshold_m", o.plane_threshold_m, kPos, "plane fit threshold [m]");
   b.field("max_iterations", o.max_iterations, between(1, 50), "iterated-update iterations");
   b.field("point_sigma_m", o.point_sigma_m, kPos, "point-to-plane residual sigma [m]");
@@ -345,6 +357,7 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
   b.field("gnss_nis_gate", o.gnss_nis_gate, kNonNeg, "NIS gate of GNSS updates, 0 = off [-]");
   b.field("zupt_static_start", o.zupt_static_start, "zero-velocity updates during the static start");
   b.field("zupt_sigma_mps", o.zupt_sigma_mps, kPos, "ZUPT sigma [m/s]");
+  b.field("nhc_sigma_mps", o.nhc_sigma_mps, kNonNeg, "non-holonomic constraint sigma (body lateral/vertical velocity), 0 = off [m/s]");
   b.field("lio_velocity_sigma_mps", o.lio_velocity_sigma_mps, kPos, "LIO velocity update sigma [m/s]");
   b.field("lio_update_rate_hz", o.lio_update_rate_hz, kPos, "max LIO updates per second [Hz]");
   b.field("lio_skip_degenerate", o.lio_skip_degenerate, "skip degenerate LIO samples");

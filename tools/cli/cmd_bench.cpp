@@ -12,6 +12,7 @@
 #include "app/world_assets.h"
 #include "cli/commands.h"
 #include "core/random.h"
+#include "evaluation/odometry_drift.h"
 #include "sim/lidar/lidar_bench.h"
 
 namespace winta::cli {
@@ -66,6 +67,21 @@ json bench_lidar(const app::Scenario& s) {
           {"targets", {{"ratio_min", 30.0}, {"embree16_mrays_s_min", 40.0}}}};
 }
 
+json drift_json(const eval::OdometryDrift& d) {
+  return {{"outputs", d.samples},
+          {"degenerate_outputs", d.degenerate_samples},
+          {"finite", d.finite},
+          {"distance_m", d.distance_m},
+          {"final_position_error_m", d.final_position_error_m},
+          {"final_position_error_pct", d.final_position_error_pct},
+          {"max_position_error_m", d.max_position_error_m},
+          {"final_yaw_error_deg", d.final_yaw_error_deg},
+          {"max_abs_yaw_error_deg", d.max_abs_yaw_error_deg},
+          {"segment_translation_drift_pct", d.segment_translation_drift_pct},
+          {"segment_yaw_drift_deg_per_100m", d.segment_yaw_drift_deg_per_100m},
+          {"targets", {{"final_position_error_pct_max", 0.5}, {"abs_yaw_error_deg_max_per_500m", 0.5}}}};
+}
+
 json bench_lio(const app::Scenario& s) {
   const auto world = app::build_world_assets(s);
   app::RunOptions opt;
@@ -74,18 +90,21 @@ json bench_lio(const app::Scenario& s) {
   const auto& t = r.lio_timings;
   const double scans = static_cast<double>(std::max<std::uint64_t>(1, t.scans));
   return {{"scenario", s.name},
-          {"lidar_model", s.lidar.model == sim::LidarModel::Mid360 ? "mid360" : "other"},
+          {"lidar_model", sim::lidar_model_name(s.lidar.model)},
           {"scans", t.scans},
           {"raw_points_per_scan", t.raw_points / scans},
           {"used_points_per_scan", t.used_points / scans},
           {"ms_per_scan", t.ms_per_scan()},
+          {"searches_per_scan", t.searches / scans},
+          {"iterations_per_scan", t.iterations / scans},
           {"scans_per_s", t.total_s() > 0 ? t.scans / t.total_s() : 0.0},
           {"split_ms_per_scan",
            {{"propagate", 1e3 * t.propagate_s / scans}, {"deskew", 1e3 * t.deskew_s / scans},
             {"downsample", 1e3 * t.downsample_s / scans}, {"correspondences", 1e3 * t.correspondences_s / scans},
             {"solve", 1e3 * t.solve_s / scans}, {"map_update", 1e3 * t.map_update_s / scans}}},
           {"lidar_generation_ms_per_scan", 1e3 * r.times.lidar_s / scans},
-          {"target_ms_per_scan", 1.5}};
+          {"target_ms_per_scan", 1.5},
+          {"drift", drift_json(eval::odometry_drift(r.drive.truth, r.lio))}};
 }
 
 json bench_mc(const app::Scenario& s, int runs_per_arm) {

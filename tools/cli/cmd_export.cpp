@@ -1,6 +1,7 @@
 // winta export SCENARIO --seed S [--set k=v]... --out DIR: the sensor streams of one run in
 // formats other tools read unchanged: imu.txt / gnss.txt (KF-GINS), gnss.pos (RTKLIB),
-// truth.nav (KF-GINS), truth.tum (evo, ov_eval) and lidar/NNNNNN.pcd (PCL, CloudCompare).
+// truth.nav (KF-GINS), truth.tum (evo, ov_eval) and lidar/NNNNNN.pcd (PCL, CloudCompare; scan
+// times in the '# winta' comment are GPS seconds of week, the clock of imu.txt).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -50,10 +51,17 @@ void add_export_command(CLI::App& app, Action& action) {
       opt.run_lidar = !a->no_lidar;
       if (opt.run_lidar) {
         std::filesystem::create_directories(a->out + "/lidar");
+        // Scan times on the clock of imu.txt (GPS seconds of week): a replay with
+        // file_time_of_t0_s = --gps-sow reads scans and IMU with the same rounding, so scan ends
+        // and IMU epochs that coincide in the simulation still coincide
+        // (tools/app/replay_notes.md, "PCD scans").
         opt.on_scan = [&](std::size_t k, const LidarScan& scan) {
           char name[32];
           std::snprintf(name, sizeof name, "/lidar/%06zu.pcd", k);
-          io::write_pcd(a->out + name, scan);
+          LidarScan file_scan = scan;
+          file_scan.t_start_s += a->gps_sow_s;
+          file_scan.t_end_s += a->gps_sow_s;
+          io::write_pcd(a->out + name, file_scan);
         };
       }
       const app::RunResult r = app::execute_run(s, *world, seed, opt);

@@ -6,6 +6,7 @@ add_library(winta_io STATIC
   input_error.cpp
   kfgins.cpp
   pcd.cpp
+  pcd_directory.cpp
   rtklib_pos.cpp
   rtklib_tag.cpp
   rtklibexplorer_log.cpp

@@ -51,6 +51,21 @@ TEST(Initialization, DetectsStaticStartLevelsAndRemovesGyroBias) {
   EXPECT_NEAR(init.x0.t_s, 0.0, 1e-12);
   EXPECT_LT((init.x0.p_n_m - (gnss.front().p_n_m - init.x0.q_n_b * l)).norm(), 1e-12);
   EXPECT_NEAR(std::sqrt(init.P0(PHI_ID + 2, PHI_ID + 2)), 0.1, 1e-12);
+  // bias covariance of the static mean (math.md, Initialization 3): the prior's yaw error leaks
+  // into the bias as db = -C_b_n [w_ie x] phi, exactly what P_bg,phi predicts (noise-free IMU here)
+  const LocalNedFrame frame(d.origin);
+  const Eigen::Matrix3d C = init.x0.q_n_b.toRotationMatrix();
+  const Eigen::Matrix3d A = -C.transpose() * skew(earth_rate_n_rad_s(frame.origin().lat_rad));
+  const Eigen::Vector3d phi(0.0, 0.0, -0.05);  // C_true = Exp(phi) C^: truth yaw is 0.05 below the prior
+  EXPECT_LT(((bg - init.errors0.gyro_bias_b_rad_s) - A * phi).norm(), 2e-7);
+  const double T = init.static_start.t_end_s - init.static_start.t_begin_s;
+  const double arw = EkfOptions{}.gyro_arw_deg_sqrt_h * kDegToRad / 60.0;
+  const Eigen::Matrix3d P_phi = init.P0.block<3, 3>(PHI_ID, PHI_ID);
+  const Eigen::Matrix3d P_bb = A * P_phi * A.transpose() + arw * arw / T * Eigen::Matrix3d::Identity();
+  EXPECT_LT((init.P0.block<3, 3>(BG_ID, BG_ID) - P_bb).norm(), 1e-20);
+  EXPECT_LT((init.P0.block<3, 3>(BG_ID, PHI_ID) - A * P_phi).norm(), 1e-20);
+  // far below the 50 deg/h turn-on prior it replaces
+  EXPECT_LT(std::sqrt(init.P0(BG_ID + 2, BG_ID + 2)), 0.2 * 50.0 * kDegToRad / 3600.0);
 }
 
 TEST(Initialization, FailsCleanlyWithoutGnss) {

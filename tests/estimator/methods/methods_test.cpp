@@ -134,7 +134,11 @@ TEST(Methods, FusedMethodsTrackTheTruth) {
     std::printf("%s: worst position error %.4f m, final yaw error %.4f deg, %d heading updates\n",
                 to_string(id).c_str(), worst_p, yaw_err * kRadToDeg, heading_updates);
     if (id == MethodId::WintaGil) {
-      EXPECT_GE(heading_updates, 1);  // startup window after motion onset
+      // the startup window after motion onset is evaluated; with the default re-used-GNSS rule it
+      // is injected only if it is more informative than the (here already converged) filter
+      int not_informative = 0;
+      for (const Event& ev : r.events) not_informative += ev.kind == "reject" && ev.note == "not_informative";
+      EXPECT_GE(heading_updates + not_informative, 1);
     } else {
       EXPECT_EQ(heading_updates, 0);
     }
@@ -145,6 +149,24 @@ TEST(Methods, FusedMethodsTrackTheTruth) {
   }
 }
 
+
+TEST(Methods, PaperBehaviourInjectsTheStartupWindow) {
+  // paper behaviour (independent Eq. 12 observation, no informativeness gate): the startup window
+  // is injected into the EKF at least once and the heading stays converged
+  Fixture f = make_fixture(true);
+  f.input.heading_prior.yaw_rad += 0.5 * kDegToRad;
+  EstimatorOptions o;
+  o.winta.discount_reused_gnss = false;
+  o.winta.informative_sigma_ratio = 0.0;
+  const MethodResult r = run_method(MethodId::WintaGil, f.input, o);
+  ASSERT_FALSE(r.failed) << r.failure_reason;
+  int heading_updates = 0;
+  for (const Event& ev : r.events) heading_updates += ev.kind == "heading_update";
+  EXPECT_GE(heading_updates, 1);
+  const PoseSample& last = r.trajectory.samples.back();
+  EXPECT_LT(std::abs(wrap_pi(yaw_from_quat(last.q_n_b) - yaw_from_quat(truth_at(f.drive, last.t_s).q_n_b))),
+            0.2 * kDegToRad);
+}
 TEST(Methods, BaselineUsesLioPositionDifferencesWhenNoVelocityIsGiven) {
   // a replayed TUM trajectory has no velocity: the runner differences the LIO positions, so
   // the body-velocity updates still hold the truth (zero velocities would drag it to a stop)

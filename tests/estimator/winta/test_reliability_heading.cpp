@@ -93,3 +93,34 @@ TEST(HeadingUpdate, BodyYawComposesLioAttitudeWithPsi) {
 
 }  // namespace
 }  // namespace winta::est
+
+namespace winta::est {
+
+// Re-used GNSS information (math.md): the surplus-information rule and the informativeness gate.
+TEST(HeadingUpdate, InjectsOnlyTheInformationTheFilterLacks) {
+  WintaOptions o;  // defaults: discount on, gate 0.8
+  const double s = 0.001, P_sigma = 0.002;
+  InjectionDecision d = decide_injection(s, P_sigma, o);
+  ASSERT_TRUE(d.inject);
+  EXPECT_DOUBLE_EQ(d.sigma_ratio, 0.5);
+  EXPECT_NEAR(d.sigma_rad, s / std::sqrt(0.75), 1e-15);
+  // the posterior yaw variance of the scalar update is exactly the window's own variance
+  const double post = 1.0 / (1.0 / (P_sigma * P_sigma) + 1.0 / (d.sigma_rad * d.sigma_rad));
+  EXPECT_NEAR(post, s * s, 1e-18);
+  EXPECT_FALSE(decide_injection(0.9 * P_sigma, P_sigma, o).inject);  // above the 0.8 gate
+  o.informative_sigma_ratio = 0.0;
+  EXPECT_TRUE(decide_injection(0.9 * P_sigma, P_sigma, o).inject);
+  EXPECT_FALSE(decide_injection(1.1 * P_sigma, P_sigma, o).inject);  // no surplus at all
+  // paper behaviour: independent observation, always injected unchanged
+  o.discount_reused_gnss = false;
+  d = decide_injection(1.1 * P_sigma, P_sigma, o);
+  EXPECT_TRUE(d.inject);
+  EXPECT_DOUBLE_EQ(d.sigma_rad, 1.1 * P_sigma);
+  // unknown filter sigma: as is
+  o = WintaOptions{};
+  d = decide_injection(s, 0.0, o);
+  EXPECT_TRUE(d.inject);
+  EXPECT_DOUBLE_EQ(d.sigma_rad, s);
+}
+
+}  // namespace winta::est

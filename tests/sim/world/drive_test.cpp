@@ -171,6 +171,49 @@ INSTANTIATE_TEST_SUITE_P(BothVehicles, RouteFollowing,
                          ::testing::Values(FollowCase{"suv", "block_loop"}, FollowCase{"suv", "figure_eight"},
                                            FollowCase{"robot", "block_loop"}, FollowCase{"robot", "figure_eight"}));
 
+// The robot drives over a hill of known height and grade: the truth height follows the ramp
+// (h/2 half-way up, h on the top, back to the start level after it) and the body pitch on the
+// ramps is atan(grade), nose up going up and down going down.
+TEST(Drive, RobotOverAHillFollowsTheRampHeightAndGrade) {
+  WorldOptions w;
+  w.type = "hill";
+  w.street_length_m = 160.0;  // >= tunnel_length_m + 40 (validated for every world type)
+  w.hill_height_m = 1.5;
+  w.hill_grade = 0.08;
+  w.hill_top_length_m = 10.0;
+  const SimModel sm(w, default_vehicle_options("robot"));
+  const RouteOptions r = robot_route("street");
+  const DriveResult res = drive(sm, r, 115.0, 1);
+  EXPECT_TRUE(res.route_finished);
+  EXPECT_LT(res.cross_track_max_m, 0.5);
+  const double run = w.hill_height_m / w.hill_grade, foot = -(run + 0.5 * w.hill_top_length_m);
+  const double z0 = -res.truth.samples.front().p_n_m.z();
+  const double pitch_deg = std::atan(w.hill_grade) * kRadToDeg;
+  int up = 0, top = 0, down = 0;
+  for (const TruthSample& s : res.truth.samples) {
+    const double east = s.p_n_m.y(), rise = -s.p_n_m.z() - z0;
+    const double pitch = euler_from_quat(s.q_n_b).y() * kRadToDeg;
+    ASSERT_TRUE(std::isfinite(rise));
+    if (std::abs(east - (foot + 0.5 * run)) < 0.05) {
+      ++up;
+      EXPECT_NEAR(rise, 0.5 * w.hill_height_m, 0.05);
+      EXPECT_NEAR(pitch, pitch_deg, 0.5);
+    } else if (std::abs(east) < 0.05) {
+      ++top;
+      EXPECT_NEAR(rise, w.hill_height_m, 0.03);
+      EXPECT_NEAR(pitch, 0.0, 0.5);
+    } else if (std::abs(east + foot + 0.5 * run) < 0.05) {
+      ++down;
+      EXPECT_NEAR(rise, 0.5 * w.hill_height_m, 0.05);
+      EXPECT_NEAR(pitch, -pitch_deg, 0.5);
+    }
+  }
+  EXPECT_GT(up, 0);
+  EXPECT_GT(top, 0);
+  EXPECT_GT(down, 0);
+  EXPECT_NEAR(-res.truth.samples.back().p_n_m.z() - z0, 0.0, 0.03);
+}
+
 // Integrating the recorded rates and accelerations reproduces attitude, velocity and position.
 TEST(Drive, TruthRatesIntegrateToTheTruthPoses) {
   const SimModel sm(WorldOptions{}, default_vehicle_options("suv"));

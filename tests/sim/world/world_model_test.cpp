@@ -14,7 +14,7 @@
 namespace winta::sim {
 namespace {
 
-const char* kWorldTypes[] = {"city", "street_canyon", "campus", "tunnel", "open_field", "empty"};
+const char* kWorldTypes[] = {"city", "street_canyon", "campus", "tunnel", "hill", "open_field", "empty"};
 
 TEST(SimModel, CompilesEveryWorldWithBothVehicles) {
   for (const char* wt : kWorldTypes) {
@@ -102,6 +102,53 @@ TEST(SimModel, TunnelRoofsTheRoadAndCanyonWallsIt) {
   }
   EXPECT_GE(walled, 12);  // facades line the street with only short gaps
   mj_deleteData(d);
+}
+
+// The hill: rays straight down see the ramp surface at grade * distance from its foot, the flat
+// top at hill_height_m and the ground beyond; the ramps collide with the wheels even with world
+// collisions off, and are no route obstacles.
+TEST(SimModel, HillRampsHaveTheGivenGradeAndAreDrivable) {
+  WorldOptions w;
+  w.type = "hill";
+  w.street_length_m = 160.0;
+  w.hill_height_m = 2.0;
+  w.hill_grade = 0.1;
+  w.hill_top_length_m = 10.0;
+  const SimModel sm(w, default_vehicle_options("robot"));
+  const mjModel* m = sm.model();
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  const double run = w.hill_height_m / w.hill_grade;  // 20 m
+  const double foot = -(run + 0.5 * w.hill_top_length_m);
+  const mjtNum down[3] = {0, 0, -1};
+  auto surface_z = [&](double x) {
+    const mjtNum from[3] = {x, 0.5, 10.0};
+    int geom = -1;
+    return 10.0 - mj_ray(m, d, from, down, nullptr, 1, sm.vehicle_root_body(), &geom);
+  };
+  EXPECT_NEAR(surface_z(foot - 5.0), 0.0, 1e-6);
+  for (double f : {0.1, 0.25, 0.5, 0.9}) {
+    EXPECT_NEAR(surface_z(foot + f * run), f * w.hill_height_m, 1e-4) << f;
+    EXPECT_NEAR(surface_z(-foot - f * run), f * w.hill_height_m, 1e-4) << f;
+  }
+  EXPECT_NEAR(surface_z(0.0), w.hill_height_m, 1e-6);
+  EXPECT_NEAR(surface_z(-foot + 5.0), 0.0, 1e-6);
+  mj_deleteData(d);
+  int drivable = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name == nullptr || std::string(name).rfind("hill", 0) != 0) continue;
+    ++drivable;
+    EXPECT_EQ(m->geom_conaffinity[g], 1) << name;
+    EXPECT_NE(m->geom_bodyid[g], 0) << name;
+  }
+  EXPECT_EQ(drivable, 3);
+  for (const Obstacle2d& o : sm.obstacles()) EXPECT_NE(o.label.rfind("hill", 0), 0u) << o.label;
+  RouteOptions street;
+  street.type = "street";
+  EXPECT_TRUE(sm.check_route(street).empty());
+  w.hill_grade = 0.01;  // 2 * 200 m of ramps do not fit on a 160 m street
+  EXPECT_FALSE(w.validate().empty());
 }
 
 TEST(SimModel, SuvMassAndKnucklesHaveMass) {

@@ -14,3 +14,7 @@ set_tests_properties(cli_replay PROPERTIES LABELS integration TIMEOUT 300)
 winta_add_gtest(NAME app_sweep_tests LABEL unit
   SOURCES sweep_test.cpp
   LIBS winta_app)
+# Hostile worlds (issue 9): the tunnel degenerates the LIO, the slope lifts the truth.
+winta_add_gtest(NAME app_stress_world_tests LABEL integration
+  SOURCES stress_world_test.cpp
+  LIBS winta_app)

@@ -70,12 +70,14 @@ TEST(ReplayDescription, RoundTripThroughResolvedJson) {
   EXPECT_EQ(d2.outages.size(), 1u);
 }
 
-// Bounds from the real log (scenarios/replay/README.md): gnss_ins over the 30 s outage at
-// t = 100-130 s (braking + a 90 deg turn) measured 63.7 m max / 29.7 m rms drift, and body yaw
-// minus GNSS course 1.74 deg rms over 1559 fast epochs. The bounds catch regressions (measured: the
-// IMU yaw mounting off by 180 deg gives 280 m / 72 deg; the IMU clock 1.24 s off, 167 m / 17 deg).
-constexpr double kMaxOutageDriftM = 80.0;
-constexpr double kMaxHeadingRmsDeg = 2.5;
+// Bounds from the real log (scenarios/replay/README.md, tools/app/replay_notes.md): gnss_ins over
+// the 30 s outage at t = 100-130 s (braking + two 90 deg turns) with the bundled tuning (consistent
+// noise, NHC 0.1 m/s) measured 2.55 m max / 1.04 m rms drift, and body yaw minus GNSS course
+// 0.17 deg rms over 1559 fast epochs. Without the NHC it is 61 m / 1.3 deg (session 1: 63.7 m).
+// The bounds catch regressions: a lost NHC, a wrong IMU mounting (yaw off by 180 deg: 280 m) or
+// clock (1.24 s off: 167 m).
+constexpr double kMaxOutageDriftM = 10.0;
+constexpr double kMaxHeadingRmsDeg = 1.0;
 
 TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
   ReplayDescription d = load_replay_description(kCar);
@@ -114,6 +116,21 @@ TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
   EXPECT_GT(drift, 0.05);  // 30 s of free inertial drift on a MEMS IMU is never centimetres
   EXPECT_LT(hdg, kMaxHeadingRmsDeg);
   EXPECT_GT(ins->metrics["heading_vs_course_count"].get<int>(), 500);
+}
+
+// The NHC is what bounds the drift on this log (replay_notes.md): without it the same outage
+// drifts tens of metres (measured 61 m with session 1's noise, ~90 m with the consistent noise).
+TEST(ReplayRealCar, WithoutNhcTheOutageDriftIsTiltDominated) {
+  ReplayDescription d = load_replay_description(kCar);
+  if (!std::filesystem::exists(d.source.imu) || !std::filesystem::exists(d.source.gnss_pos))
+    GTEST_SKIP() << "real log not present (" << d.source.imu << "): ../shared/data/real is not available here";
+  d.estimator.methods = {"gnss_ins"};
+  d.estimator.options.nhc_sigma_mps = 0.0;
+  const ReplayResult r = execute_replay(d);
+  ASSERT_EQ(r.methods.size(), 1u);
+  const double drift = r.methods[0].metrics["outage_max_drift_m"].get<double>();
+  std::cout << "gnss_ins without NHC: outage max drift " << drift << " m\n";
+  EXPECT_GT(drift, 30.0);
 }
 
 }  // namespace

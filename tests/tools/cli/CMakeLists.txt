@@ -48,15 +48,27 @@ add_test(NAME cli_stress_scenarios
 set_tests_properties(cli_stress_scenarios PROPERTIES LABELS integration TIMEOUT 900)
 
 # libFuzzer target for the scenario loader (issue 9): clang + -DWINTA_FUZZ=ON (option defined in
-# tests/tools/io), e.g. `cmake --preset fuzz`; run with tests/tools/cli/fuzz/run_fuzz_scenario.sh.
+# tests/tools/io), i.e. `cmake --preset fuzz`; run with `tools/fuzz.sh [seconds] scenario_loader`.
 if(WINTA_FUZZ)
-  # Coverage feedback + ASan/UBSan in the loader code itself, not just the harness.
-  target_compile_options(winta_app PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_executable(fuzz_scenario_loader fuzz/fuzz_scenario_loader.cpp)
+  # The loader's own sources (document, binder, bindings, cross-field checks) plus the sources of
+  # the options structs' validate() lists, compiled into the target and instrumented (coverage
+  # feedback + ASan/UBSan). Linking winta_app instead would need the whole project (LIO, filters,
+  # LiDAR) built with clang for code the loader never runs. The route-in-world check is not
+  # fuzzed (it builds the MuJoCo world), so only winta_sim_world is linked as a library.
+  set(_loader_sources
+    tools/app/scenario_document.cpp tools/app/scenario_reader.cpp tools/app/binder.cpp
+    tools/app/scenario.cpp tools/app/scenario_bindings.cpp
+    sim/imu/imu_options.cpp sim/gnss/gnss_options.cpp sim/lidar/lidar_options.cpp
+    estimator/ins/error_state_ekf.cpp estimator/ins/initialization.cpp estimator/ins/strapdown.cpp
+    estimator/ins/covariance_utils.cpp estimator/lio/lio_options.cpp
+    estimator/methods/estimator_options.cpp estimator/methods/method_id.cpp estimator/winta/winta_options.cpp
+    evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/error_series.cpp)
+  list(TRANSFORM _loader_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(fuzz_scenario_loader fuzz/fuzz_scenario_loader.cpp ${_loader_sources})
   winta_target_defaults(fuzz_scenario_loader)
   target_compile_definitions(fuzz_scenario_loader PRIVATE WINTA_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-  target_compile_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_compile_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(fuzz_scenario_loader PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_scenario_loader PRIVATE winta_app)
+  target_link_libraries(fuzz_scenario_loader PRIVATE winta_sim_world winta_core nlohmann_json::nlohmann_json Eigen3::Eigen)
   set_target_properties(fuzz_scenario_loader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endif()

@@ -1,7 +1,7 @@
 # winta_io tests: format round trips, known-value parses, bad input (InputError with the right
 # line), crash-safe output, and the real car log (skipped when ../shared/data/real is absent).
 winta_add_gtest(NAME io_tests LABEL unit
-  SOURCES atomic_file_test.cpp kfgins_test.cpp pcd_test.cpp rtklib_pos_test.cpp rtklibexplorer_log_test.cpp tum_test.cpp
+  SOURCES atomic_file_test.cpp kfgins_test.cpp pcd_test.cpp pcd_directory_test.cpp rtklib_pos_test.cpp rtklibexplorer_log_test.cpp tum_test.cpp
   LIBS winta_io)
 
 # libFuzzer targets (issue 9): configure with clang and -DWINTA_FUZZ=ON, or run

@@ -89,6 +89,12 @@ TEST(AtomicFile, AppendRepairsTornTailBeforeWriting) {
   EXPECT_EQ(read_file_bytes(dir + "/only_torn.jsonl"), "{}\n");
 }
 
+std::uintmax_t file_size_or_zero(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t n = std::filesystem::file_size(path, ec);
+  return ec ? 0 : n;
+}
+
 TEST(AtomicFile, SigkillDuringAppendsNeverLeavesAGluedOrHalfRecord) {
   // A child appends long lines as fast as it can and is SIGKILLed at arbitrary moments. Linux may
   // tear the last write() (fatal signals are checked between page copies), but every record that
@@ -103,6 +109,10 @@ TEST(AtomicFile, SigkillDuringAppendsNeverLeavesAGluedOrHalfRecord) {
     if (pid == 0) {
       for (int i = 0;; ++i) append_line_durable(path, "{\"i\":" + std::to_string(i) + ",\"p\":\"" + payload + "\"}", false);
     }
+    // Wait until the child has appended at least one more whole record (on a loaded machine or
+    // under ASan it may not get a time slice within the sleep below), then kill it mid-stream.
+    const auto size_before = file_size_or_zero(path);
+    for (int wait = 0; wait < 1000 && file_size_or_zero(path) < size_before + 2 * 3020; ++wait) ::usleep(10000);
     ::usleep(20000 + 7000 * round);
     ::kill(pid, SIGKILL);
     int status = 0;
