@@ -71,7 +71,7 @@ DriveResult drive(const SimModel& sim, const RouteOptions& route_options, double
     for (const std::string& p : problems) all += " " + p + ";";
     throw std::runtime_error(all);
   }
-  const mjModel* m = sim.model();
+  const mjModel* m = sim.physics_model();
   const VehicleIds& ids = sim.ids();
   const double dt = m->opt.timestep;
   DriveResult out;

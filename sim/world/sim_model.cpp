@@ -69,19 +69,40 @@ SimModel::SimModel(const WorldOptions& world, const VehicleOptions& vehicle, con
     throw std::runtime_error(all);
   }
   mounting_ = mounting_from_vehicle(vehicle);
-  const WorldMjcf w = world_mjcf(layout_, physics.collide_with_world_geometry);
   const VehicleMjcf v = vehicle_mjcf(vehicle.type);
   char opt[256];
   std::snprintf(opt, sizeof(opt), "  <option timestep=\"%.6g\" integrator=\"%s\" gravity=\"0 0 %.6f\"/>\n",
                 physics.timestep_s, physics.integrator.c_str(), -physics.gravity_mps2);
-  mjcf_ = "<mujoco model=\"winta_" + layout_.type + "_" + vehicle.type + "\">\n";
-  mjcf_ += "  <compiler angle=\"radian\"/>\n";
-  mjcf_ += opt;
-  mjcf_ += "  <asset>\n" + w.assets + "  </asset>\n";
-  mjcf_ += "  <worldbody>\n" + w.geoms + v.body + "  </worldbody>\n";
-  mjcf_ += "  <actuator>\n" + v.actuators + "  </actuator>\n";
-  mjcf_ += "</mujoco>\n";
-  model_.reset(compile_mjcf(mjcf_, w.mesh_files));
+  auto full_mjcf = [&](const WorldLayout& layout) {
+    const WorldMjcf w = world_mjcf(layout, physics.collide_with_world_geometry);
+    std::string xml = "<mujoco model=\"winta_" + layout.type + "_" + vehicle.type + "\">\n";
+    xml += "  <compiler angle=\"radian\"/>\n";
+    xml += opt;
+    xml += "  <asset>\n" + w.assets + "  </asset>\n";
+    xml += "  <worldbody>\n" + w.geoms + v.body + "  </worldbody>\n";
+    xml += "  <actuator>\n" + v.actuators + "  </actuator>\n";
+    xml += "</mujoco>\n";
+    return std::make_pair(xml, w.mesh_files);
+  };
+  {
+    const auto [xml, meshes] = full_mjcf(layout_);
+    mjcf_ = xml;
+    model_.reset(compile_mjcf(mjcf_, meshes));
+  }
+  if (!physics.collide_with_world_geometry) {
+    // The physics needs only what the vehicle can touch (ground, drivable ramps). MuJoCo updates
+    // the pose of every geom at every step, static or not, so the decor (buildings, trees, poles:
+    // 1000+ geoms in a campus) would triple the step time (seq001: 20 -> 69 us/step) for nothing.
+    // Same bodies, joints and actuators in the same order, so every id below holds for both.
+    WorldLayout touchable = layout_;
+    touchable.items.clear();
+    for (const GeometryItem& g : layout_.items)
+      if (g.drivable) touchable.items.push_back(g);
+    const auto [xml, meshes] = full_mjcf(touchable);
+    physics_model_.reset(compile_mjcf(xml, meshes));
+    if (physics_model_->nbody != model_->nbody || physics_model_->njnt != model_->njnt || physics_model_->nu != model_->nu)
+      throw std::runtime_error("SimModel: physics and scene models differ in bodies/joints/actuators");
+  }
 
   const mjModel* m = model_.get();
   ids_.root_body = require_id(m, mjOBJ_BODY, "vehicle");

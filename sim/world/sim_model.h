@@ -48,7 +48,12 @@ class SimModel {
   SimModel(const SimModel&) = delete;
   SimModel& operator=(const SimModel&) = delete;
 
+  // The full model: every static geom of the world plus the vehicle. Ray casting (Embree scene,
+  // mj_ray), GNSS occlusion and route checks use it.
   const mjModel* model() const { return model_.get(); }
+  // The model drive() steps: without world collisions only the ground, drivable geoms and the
+  // vehicle (bodies, joints and actuators identical to model(), so VehicleIds hold for both).
+  const mjModel* physics_model() const { return physics_model_ ? physics_model_.get() : model_.get(); }
   int vehicle_root_body() const { return ids_.root_body; }
   const VehicleIds& ids() const { return ids_; }
   const std::string& mjcf() const { return mjcf_; }  // the exact XML compiled (debugging/export)
@@ -80,6 +85,7 @@ class SimModel {
   winta::Mounting mounting_;
   std::string mjcf_;
   std::unique_ptr<mjModel, ModelDeleter> model_;
+  std::unique_ptr<mjModel, ModelDeleter> physics_model_;  // null when the world geometry collides (then model_)
   VehicleIds ids_;
   std::vector<Obstacle2d> obstacles_;
 };

@@ -36,7 +36,8 @@ GeometryItem cylinder(double x, double y, double z_bottom, double diameter, doub
   return g;
 }
 
-// Bounded appends keep the geom count (and MuJoCo's broad phase) moderate.
+// Bounded appends keep the geom count (and the MJCF compile time) bounded; the physics model
+// leaves the decor out (SimModel::physics_model), so the cap does not slow the drive.
 struct ItemSink {
   std::vector<GeometryItem>* items;
   bool add(const GeometryItem& g) {

@@ -39,6 +39,6 @@ struct WorldLayout {
 // and seed -> identical layout. Procedural geometry is capped at kMaxProceduralGeoms items.
 WorldLayout build_layout(const WorldOptions& options);
 
-inline constexpr int kMaxProceduralGeoms = 1500;
+inline constexpr int kMaxProceduralGeoms = 5000;
 
 }  // namespace winta::sim
