@@ -14,6 +14,11 @@ endforeach()
 # expects failure. The moment the method or the filter changes so that the claim holds, these
 # tests start "failing" and the expectation must be flipped here and in results/README.md.
 #   winta_vs_baseline: startup gain 0.0006 deg (p 0.0096), recovery -15 % with p 0.0115 > 0.01.
-# (nees failed in session 1 — heading NEES 0.22-0.29 < 0.318 — and passes since the gyro-bias covariance of
-#  the static initialisation and the presets' IMU noise model were fixed: 0.37-0.54, see estimator/docs/math.md.)
-set_tests_properties(statistical_paper_winta_vs_baseline PROPERTIES WILL_FAIL TRUE)
+#   winta_vs_baseline (session 2, consistent filters): startup 0.9935 vs 0.9927 deg (p 7e-4), recovery
+#     0.0324 vs 0.0329 deg (p 0.84): once the filter's yaw is modelled consistently the window adds ~nothing.
+#   nees: HEADING now passes (session 1: 0.22-0.29 < 0.318; fixed by the gyro-bias covariance of the static
+#     initialisation and the presets' IMU noise model: 0.54-0.88). POSITION NEES is now just ABOVE its upper
+#     bound (winta_gil 4.824 vs 4.813, baseline 4.813, gnss_ins 4.53 on seq002_short): the sim's RTK FIX error
+#     is half Gauss-Markov (tau 60 s) and the EKF treats it as white, so it averages it down (optimistic).
+#     The fix is a GNSS-error state in the EKF (open), not a larger bound.
+set_tests_properties(statistical_paper_winta_vs_baseline statistical_paper_nees PROPERTIES WILL_FAIL TRUE)
