@@ -1,5 +1,6 @@
 #include "app/run_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -9,6 +10,7 @@
 #include "estimator/methods/method_id.h"
 #include "estimator/methods/run_method.h"
 #include "evaluation/gnss_outages.h"
+#include "evaluation/odometry_drift.h"
 #include "sim/gnss/gnss_generator.h"
 #include "sim/imu/imu_generator.h"
 #include "sim/lidar/lidar_simulator.h"
@@ -127,6 +129,15 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
     if (m.result.failed) {
       m.metrics.failed = true;
       m.metrics.failure_reason = m.result.failure_reason;
+    }
+    if (name == "lio_only" && !r.lio.empty()) {
+      // The odometry's own health, so that runs.jsonl says when the LIO was degenerate and how
+      // far it drifted (frame tied to the truth once, at its first output; evaluation/odometry_drift.h).
+      const eval::OdometryDrift d = eval::odometry_drift(r.drive.truth, r.lio);
+      m.metrics.values["lio_degenerate_fraction"] = static_cast<double>(d.degenerate_samples) / std::max(1, d.samples);
+      m.metrics.values["lio_final_drift_pct"] = d.final_position_error_pct;
+      m.metrics.values["lio_segment_drift_pct"] = d.segment_translation_drift_pct;
+      m.metrics.values["lio_max_abs_yaw_error_deg"] = d.max_abs_yaw_error_deg;
     }
     r.times.metrics_s += seconds_since(t0);
     r.methods.push_back(std::move(m));
