@@ -95,7 +95,16 @@ def main():
               % (", ".join("%.2f" % k for k in kill_points), done_at_kill, attempts))
 
         # 3. deterministic failures and --rerun-failed
-        strict = ["--set", "evaluation.divergence_position_m=0.3"]
+        # The threshold splits the reference runs: between the smallest and the largest per-run
+        # maximum position error (over all methods), so some runs fail and some do not whatever
+        # the estimators' accuracy is (a fixed 0.3 m stopped failing any run once the LIO improved).
+        ref_recs, _ = records(os.path.join(ref, "runs.jsonl"))
+        run_max = sorted(max((m.get("max_position_error_m") or 0.0) for m in r["methods"].values()) for r in ref_recs)
+        if run_max[0] >= run_max[-1]:
+            fails.append("reference runs all have the same max position error %r: cannot split them" % run_max[0])
+        threshold = 0.5 * (run_max[len(run_max) // 2 - 1] + run_max[len(run_max) // 2])
+        print("strict divergence threshold %.4f m between per-run max errors %s" % (threshold, ["%.3f" % x for x in run_max]))
+        strict = ["--set", "evaluation.divergence_position_m=%.6f" % threshold]
         fout = os.path.join(tmp, "failing")
         p = subprocess.run(base + strict + ["--out", fout], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         if p.returncode != 0:
