@@ -11,6 +11,7 @@ function(winta_add_gtest)
   winta_target_defaults(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} winta_test_support GTest::gtest GTest::gtest_main)
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set_property(GLOBAL APPEND PROPERTY WINTA_TEST_TARGETS_${T_LABEL} ${T_NAME})
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
@@ -24,3 +25,10 @@ add_subdirectory(estimator)
 add_subdirectory(evaluation)
 add_subdirectory(tools)
 add_subdirectory(statistical)
+
+# `cmake --build ... --target winta_unit_tests` builds only what the `unit` label runs (the unit
+# GoogleTest executables and the winta binary the CLI unit tests drive). The ASan CI job uses it:
+# instrumented builds of the integration/statistical executables and the benchmarks are never run
+# there and cost several minutes of compile time on a 2-core machine.
+get_property(_unit_targets GLOBAL PROPERTY WINTA_TEST_TARGETS_unit)
+add_custom_target(winta_unit_tests DEPENDS winta ${_unit_targets})

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "estimator/lio/scan_deskew.h"
-#include "estimator/lio/voxel_downsample.h"
 
 namespace winta::est {
 
@@ -92,7 +91,8 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
   timings_.deskew_s += seconds_since(t0);
 
   t0 = Clock::now();
-  const std::vector<Eigen::Vector3f> points_b = voxel_downsample(deskewed, static_cast<float>(opt_.scan_voxel_m), opt_.downsample_mode);
+  downsampler_.run(deskewed, static_cast<float>(opt_.scan_voxel_m), opt_.downsample_mode, &points_b_);
+  const std::vector<Eigen::Vector3f>& points_b = points_b_;
   timings_.downsample_s += seconds_since(t0);
   timings_.raw_points += deskewed.size();
   timings_.used_points += points_b.size();

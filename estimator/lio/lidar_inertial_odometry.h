@@ -22,6 +22,7 @@
 #include "estimator/lio/lio_state.h"
 #include "estimator/lio/lio_timings.h"
 #include "estimator/lio/static_initializer.h"
+#include "estimator/lio/voxel_downsample.h"
 #include "estimator/lio/voxel_hash_map.h"
 
 namespace winta::est {
@@ -57,6 +58,8 @@ class LidarInertialOdometry {
   double t_last_imu_s_ = -1e300;
   std::vector<ImuPoseNode> nodes_;
   VoxelHashMap map_;
+  VoxelDownsampler downsampler_;
+  std::vector<Eigen::Vector3f> points_b_;  // downsampled scan (body frame), reused between scans
   Eigen::Vector3d p_last_prune_l_m_ = Eigen::Vector3d::Zero();
   UpdateReport last_update_;
   LioTimings timings_;

@@ -2,47 +2,60 @@
 
 #include <limits>
 
-#include "estimator/lio/voxel_key.h"
-
 namespace winta::est {
+
+void VoxelDownsampler::run(const std::vector<Eigen::Vector3f>& points, float voxel_m, DownsampleMode mode,
+                           std::vector<Eigen::Vector3f>* out) {
+  const float inv = 1.0f / voxel_m;
+  // The table grows itself; start it near the last scan's voxel count, not at one slot per point
+  // (a scan has 3-10 points per 0.5 m voxel, and a table sized per point would not stay in cache).
+  if (index_.capacity() == 0) index_.reset(points.size() / 4 + 16);
+  index_.clear();
+  // Three tight passes (keys; voxel ids; sums) rather than one loop with a branch per new voxel:
+  // the key pass vectorizes and the id pass has no data-dependent branch besides the probe.
+  const std::size_t n = points.size();
+  keys_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3i v = voxel_index(points[i], inv);
+    keys_[i] = pack_voxel_key(v.x(), v.y(), v.z());
+  }
+  slot_of_point_.resize(n);
+  std::int32_t voxels = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool inserted = false;
+    slot_of_point_[i] = index_.find_or_insert(keys_[i], voxels, &inserted);
+    voxels += inserted ? 1 : 0;
+  }
+  sums_.assign(static_cast<std::size_t>(voxels), Eigen::Vector3f::Zero());
+  counts_.assign(static_cast<std::size_t>(voxels), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto s = static_cast<std::size_t>(slot_of_point_[i]);
+    sums_[s] += points[i];
+    ++counts_[s];
+  }
+  for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] /= static_cast<float>(counts_[i]);
+  if (mode == DownsampleMode::Centroid) {
+    out->assign(sums_.begin(), sums_.end());
+    return;
+  }
+  out->resize(sums_.size());
+  best_d2_.assign(sums_.size(), std::numeric_limits<float>::max());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto s = static_cast<std::size_t>(slot_of_point_[i]);
+    const float d2 = (points[i] - sums_[s]).squaredNorm();
+    if (d2 < best_d2_[s]) {
+      best_d2_[s] = d2;
+      (*out)[s] = points[i];
+    }
+  }
+}
 
 std::vector<Eigen::Vector3f> voxel_downsample(const std::vector<Eigen::Vector3f>& points, float voxel_m,
                                               DownsampleMode mode) {
-  const float inv = 1.0f / voxel_m;
-  FlatKeyIndex index;
-  index.reset(points.size());
-  std::vector<Eigen::Vector3f> sums;
-  std::vector<int> counts;
-  std::vector<std::int32_t> slot_of_point(points.size());
-  sums.reserve(points.size() / 2 + 1);
-  counts.reserve(points.size() / 2 + 1);
-  for (const Eigen::Vector3f& p : points) {
-    const Eigen::Vector3i v = voxel_index(p, inv);
-    bool inserted = false;
-    const std::int32_t slot =
-        index.find_or_insert(pack_voxel_key(v.x(), v.y(), v.z()), static_cast<std::int32_t>(sums.size()), &inserted);
-    slot_of_point[static_cast<std::size_t>(&p - points.data())] = slot;
-    if (inserted) {
-      sums.push_back(p);
-      counts.push_back(1);
-    } else {
-      sums[slot] += p;
-      ++counts[slot];
-    }
-  }
-  for (std::size_t i = 0; i < sums.size(); ++i) sums[i] /= static_cast<float>(counts[i]);
-  if (mode == DownsampleMode::Centroid) return sums;
-  std::vector<Eigen::Vector3f> best(sums.size());
-  std::vector<float> best_d2(sums.size(), std::numeric_limits<float>::max());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::int32_t s = slot_of_point[i];
-    const float d2 = (points[i] - sums[s]).squaredNorm();
-    if (d2 < best_d2[s]) {
-      best_d2[s] = d2;
-      best[s] = points[i];
-    }
-  }
-  return best;
+  VoxelDownsampler d;
+  std::vector<Eigen::Vector3f> out;
+  d.run(points, voxel_m, mode, &out);
+  return out;
 }
 
 }  // namespace winta::est

@@ -30,20 +30,10 @@ void VoxelHashMap::rebuild_index() {
   for (std::size_t i = 0; i < keys_.size(); ++i) index_.find_or_insert(keys_[i], static_cast<std::int32_t>(i), &inserted);
 }
 
-void VoxelHashMap::grow_if_needed() {
-  // Keep the load factor <= 0.5 so linear probing stays short.
-  if (2 * (index_.size() + 1) > index_.capacity()) {
-    index_.reset(2 * index_.capacity());
-    bool inserted = false;
-    for (std::size_t i = 0; i < keys_.size(); ++i) index_.find_or_insert(keys_[i], static_cast<std::int32_t>(i), &inserted);
-  }
-}
-
 void VoxelHashMap::insert(const std::vector<Eigen::Vector3f>& points) {
   for (const Eigen::Vector3f& p : points) {
     const Eigen::Vector3i v = voxel_index(p, inv_voxel_);
     const std::uint64_t key = pack_voxel_key(v.x(), v.y(), v.z());
-    grow_if_needed();
     bool inserted = false;
     const std::int32_t slot = index_.find_or_insert(key, static_cast<std::int32_t>(keys_.size()), &inserted);
     if (inserted) {

@@ -36,7 +36,6 @@ class VoxelHashMap {
   bool empty() const { return counts_.empty(); }
 
  private:
-  void grow_if_needed();
   void rebuild_index();
 
   VoxelMapOptions opt_;

@@ -3,6 +3,7 @@
 // key -> index table (linear probing, no deletion; rebuild to remove). std::unordered_map costs
 // 20-50 ns per lookup, which at 8-27 lookups per query point would exceed the whole per-scan budget.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -23,58 +24,89 @@ inline Eigen::Vector3i voxel_index(const Eigen::Vector3f& p, float inv_voxel) {
           static_cast<int>(std::floor(p.z() * inv_voxel))};
 }
 
+// Open-addressing key -> value table with linear probing. Key and value share one 16-byte slot,
+// so a probe touches one cache line (the map's index is megabytes: with keys and values in two
+// arrays every lookup missed twice). The load factor stays <= 0.5: the table grows itself.
+// clear() forgets the keys in O(keys), not O(capacity), so one table can be reused per scan.
 class FlatKeyIndex {
  public:
   static constexpr std::int32_t kEmpty = -1;
 
-  // Prepares for up to `expected` keys at load <= 0.5 and forgets all keys.
+  // Capacity for `expected` keys at load <= 0.5; forgets all keys.
   void reset(std::size_t expected) {
     std::size_t cap = 16;
     while (cap < 2 * expected) cap <<= 1;
-    keys_.assign(cap, 0);
-    values_.assign(cap, kEmpty);
+    slots_.assign(cap, Slot{});
+    used_.clear();
     mask_ = cap - 1;
-    size_ = 0;
   }
-  std::size_t size() const { return size_; }
-  std::size_t capacity() const { return keys_.size(); }
+  // Forgets all keys, keeping the capacity.
+  void clear() {
+    for (std::uint32_t i : used_) slots_[i].value = kEmpty;
+    used_.clear();
+  }
+  std::size_t size() const { return used_.size(); }
+  std::size_t capacity() const { return slots_.size(); }
 
   // Value stored for key, or kEmpty.
   std::int32_t find(std::uint64_t key) const {
-    if (keys_.empty()) return kEmpty;
+    if (slots_.empty()) return kEmpty;
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (values_[i] == kEmpty) return kEmpty;
-      if (keys_[i] == key) return values_[i];
+      const Slot& s = slots_[i];
+      if (s.value == kEmpty) return kEmpty;
+      if (s.key == key) return s.value;
     }
   }
-  // Value for key; inserts `value_if_new` when absent (caller keeps load <= 0.5 via reset/grow).
+  // Hints the cache to fetch key's first slot (for a lookup a little later).
+  void prefetch(std::uint64_t key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[slot(key)]);
+  }
+  // Value for key; inserts `value_if_new` when absent.
   std::int32_t find_or_insert(std::uint64_t key, std::int32_t value_if_new, bool* inserted) {
+    if (2 * (used_.size() + 1) > slots_.size()) grow();
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (values_[i] == kEmpty) {
-        keys_[i] = key;
-        values_[i] = value_if_new;
-        ++size_;
+      Slot& s = slots_[i];
+      if (s.value == kEmpty) {
+        s.key = key;
+        s.value = value_if_new;
+        used_.push_back(static_cast<std::uint32_t>(i));
         *inserted = true;
         return value_if_new;
       }
-      if (keys_[i] == key) {
+      if (s.key == key) {
         *inserted = false;
-        return values_[i];
+        return s.value;
       }
     }
   }
 
  private:
+  struct alignas(16) Slot {
+    std::uint64_t key = 0;
+    std::int32_t value = kEmpty;
+  };
+  // MurmurHash3's 64-bit finalizer: every key bit reaches the low (slot) bits. A single
+  // multiply-xorshift left the low bits blind to most of the y field, so the voxels of a flat,
+  // street-like scene collided into long probe chains (the downsampler spent half its time probing).
   std::size_t slot(std::uint64_t key) const {
-    key ^= key >> 31;
-    key *= 0x9E3779B97F4A7C15ull;
-    key ^= key >> 29;
+    key ^= key >> 33;
+    key *= 0xff51afd7ed558ccdull;
+    key ^= key >> 33;
+    key *= 0xc4ceb9fe1a85ec53ull;
+    key ^= key >> 33;
     return static_cast<std::size_t>(key) & mask_;
   }
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::int32_t> values_;
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    const std::vector<std::uint32_t> old_used = used_;
+    reset(std::max<std::size_t>(16, old.size()));  // doubles: reset sizes for 2x the argument
+    bool inserted = false;
+    for (std::uint32_t i : old_used) find_or_insert(old[i].key, old[i].value, &inserted);
+  }
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> used_;  // occupied slot positions, in insertion order
   std::size_t mask_ = 0;
-  std::size_t size_ = 0;
 };
 
 }  // namespace winta::est
