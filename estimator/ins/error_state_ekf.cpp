@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "core/rotation.h"
 #include "estimator/ins/covariance_utils.h"
@@ -135,11 +136,37 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
     qc.segment<3>(SA_ID).setConstant(gm_psd(options_.accel_scale_sigma_ppm * 1e-6, options_.scale_tau_s));
   }
 
-  // discretisation: Phi = I + F dt, Qd = (Phi Qc Phi^T + Qc) dt / 2
-  const EkfMatrix Phi = EkfMatrix::Identity(n, n) + F * dt;
-  const EkfMatrix Qc = qc.asDiagonal();
-  const EkfMatrix Qd = 0.5 * (Phi * Qc * Phi.transpose() + Qc) * dt;
-  P_ = Phi * P_ * Phi.transpose() + Qd;
+  // discretisation: Phi = I + F dt, Qd = (Phi Qc Phi^T + Qc) dt / 2, P+ = Phi P Phi^T + Qd.
+  // F has at most 7 non-zeros per row, so Phi M = M + dt (F M) is formed row by row from F's
+  // non-zeros (n^2 per non-zero instead of n^3 per dense product: the EKF propagation was a
+  // quarter of the estimators' time at 100 Hz x 6 filters per run).
+  std::vector<std::pair<int, double>> nz_begin;  // (column, dt * F(i, column)) of all rows, flat
+  std::vector<int> row_end(static_cast<std::size_t>(n));
+  nz_begin.reserve(static_cast<std::size_t>(8 * n));
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k)
+      if (F(i, k) != 0.0) nz_begin.emplace_back(k, dt * F(i, k));
+    row_end[static_cast<std::size_t>(i)] = static_cast<int>(nz_begin.size());
+  }
+  // M <- Phi M
+  auto phi_times = [&](const EkfMatrix& M) {
+    EkfMatrix out = M;
+    int j = 0;
+    for (int i = 0; i < n; ++i)
+      for (; j < row_end[static_cast<std::size_t>(i)]; ++j)
+        out.row(i) += nz_begin[static_cast<std::size_t>(j)].second * M.row(nz_begin[static_cast<std::size_t>(j)].first);
+    return out;
+  };
+  const EkfMatrix phi_P = phi_times(P_);
+  const EkfMatrix phi_P_phiT = phi_times(phi_P.transpose());  // (Phi (Phi P)^T) = Phi P^T Phi^T
+  EkfMatrix phi_Qc = EkfMatrix::Zero(n, n);
+  for (int i = 0; i < n; ++i) phi_Qc(i, i) = qc(i);
+  phi_Qc = phi_times(phi_Qc);  // Phi Qc
+  const EkfMatrix phi_Qc_phiT = phi_times(phi_Qc.transpose());
+  EkfMatrix Qd = phi_Qc_phiT;
+  Qd.diagonal() += qc;
+  Qd *= 0.5 * dt;
+  P_ = phi_P_phiT + Qd;
   P_ = 0.5 * (P_ + P_.transpose());
 }
 

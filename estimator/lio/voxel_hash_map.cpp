@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -77,9 +78,18 @@ void VoxelHashMap::remove_far(const Eigen::Vector3f& centre, float radius_m) {
 void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>* out,
                        std::vector<float>* out_d2) const {
   k = std::clamp(k, 1, 16);
-  std::array<float, 16> best_d2;
-  std::array<Eigen::Vector3f, 16> best_p;
-  int found = 0;
+  // The k best so far as sorted 64-bit keys: the bits of d2 (non-negative floats order like their
+  // bit patterns) above (visit number << 8 | index in the voxel), so ties keep visiting order.
+  // Inserting with conditional moves only (a merge step per rank) replaced an insertion sort
+  // whose data-dependent branches mispredicted on most candidates; the neighbours found, their
+  // order and ties are exactly those of that insertion sort.
+  constexpr std::uint64_t kNone = ~std::uint64_t{0};
+  std::array<std::uint64_t, 16> best;
+  best.fill(kNone);
+  std::array<std::int32_t, 27> visited_slot{};
+  std::uint64_t n_visited = 0;
+  // d2 of the current k-th best; NaN (never >=) while fewer than k points were seen.
+  auto worst_d2 = [&] { return std::bit_cast<float>(static_cast<std::uint32_t>(best[static_cast<std::size_t>(k - 1)] >> 32)); };
   const Eigen::Vector3f s = q * inv_voxel_;
   const Eigen::Vector3i v(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
                           static_cast<int>(std::floor(s.z())));
@@ -88,23 +98,25 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
   // (box_d2 = squared distance from q to the voxel's box): the nearest voxels are visited first,
   // so most far voxels are skipped without touching their points.
   auto visit = [&](int dx, int dy, int dz, float box_d2) {
-    if (found == k && box_d2 >= best_d2[k - 1]) return;
+    if (box_d2 >= worst_d2()) return;
     const std::int32_t slot = index_.find(pack_voxel_key(v.x() + dx, v.y() + dy, v.z() + dz));
     if (slot == FlatKeyIndex::kEmpty) return;
     const int count = counts_[static_cast<std::size_t>(slot)];
     const Eigen::Vector3f* block = &points_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(cap_)];
+    const std::uint64_t tag = n_visited << 8;
+    visited_slot[static_cast<std::size_t>(n_visited++)] = slot;
     for (int j = 0; j < count; ++j) {
       const float d2 = (block[j] - q).squaredNorm();
-      if (found == k && d2 >= best_d2[k - 1]) continue;
-      // insertion into the small sorted list
-      int pos = (found < k) ? found++ : k - 1;
-      while (pos > 0 && best_d2[pos - 1] > d2) {
-        best_d2[pos] = best_d2[pos - 1];
-        best_p[pos] = best_p[pos - 1];
-        --pos;
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(d2)) << 32) | tag |
+                                static_cast<std::uint64_t>(j);
+      if (key >= best[static_cast<std::size_t>(k - 1)]) continue;  // not among the k best
+      // new[i] = old[i-1] if it is above key, else min(old[i], key)
+      for (int i = k - 1; i > 0; --i) {
+        const std::uint64_t prev = best[static_cast<std::size_t>(i - 1)];
+        const std::uint64_t cur = best[static_cast<std::size_t>(i)];
+        best[static_cast<std::size_t>(i)] = prev > key ? prev : (cur < key ? cur : key);
       }
-      best_d2[pos] = d2;
-      best_p[pos] = block[j];
+      best[0] = best[0] < key ? best[0] : key;
     }
   };
   // Fractional position of q inside its voxel, in voxel units [0, 1).
@@ -151,8 +163,14 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
       break;
     }
   }
-  out->assign(best_p.begin(), best_p.begin() + found);
-  out_d2->assign(best_d2.begin(), best_d2.begin() + found);
+  out->clear();
+  out_d2->clear();
+  for (int i = 0; i < k && best[static_cast<std::size_t>(i)] != kNone; ++i) {
+    const std::uint64_t key = best[static_cast<std::size_t>(i)];
+    const std::size_t slot = static_cast<std::size_t>(visited_slot[static_cast<std::size_t>((key >> 8) & 0xFFFFFFu)]);
+    out->push_back(points_[slot * static_cast<std::size_t>(cap_) + static_cast<std::size_t>(key & 0xFFu)]);
+    out_d2->push_back(std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32)));
+  }
 }
 
 }  // namespace winta::est

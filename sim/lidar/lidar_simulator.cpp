@@ -147,34 +147,30 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   const std::size_t n = rays.size();
   Rng rng(run_seed, RandomStream::Lidar, scan_index);
 
-  // 1) cast directions in the sensor frame (beam divergence jitter drawn in ray order)
-  std::vector<Eigen::Vector3d> dir_cast_s(n);
+  // 1) each ray's cast direction (beam-divergence jitter drawn in ray order), from the sensor
+  //    pose at its own time, in w (one pass: no per-ray direction buffer)
   const double half_div = 0.5 * options_.beam_divergence_rad;
-  for (std::size_t i = 0; i < n; ++i) {
-    dir_cast_s[i] = rays[i].dir_s;
-    if (half_div > 0.0) {
-      const double r = half_div * std::sqrt(rng.uniform());
-      const double phi = 2.0 * kPi * rng.uniform();
-      Eigen::Vector3d e1, e2;
-      orthonormal_basis(rays[i].dir_s, e1, e2);
-      dir_cast_s[i] = (rays[i].dir_s + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
-    }
-  }
-
-  // 2) each ray from the sensor pose at its own time, in w
   const PoseSampler poses(truth, mounting_, t_start_s, pattern_.period_s(), options_.pose_knot_spacing_s);
   std::vector<float> origin_w(3 * n), dir_w(3 * n);
   double t_cached = std::numeric_limits<double>::quiet_NaN();
   Eigen::Matrix3d R_w_s = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_w_s = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d dir_cast_s = rays[i].dir_s;
+    if (half_div > 0.0) {
+      const double r = half_div * std::sqrt(rng.uniform());
+      const double phi = 2.0 * kPi * rng.uniform();
+      Eigen::Vector3d e1, e2;
+      orthonormal_basis(rays[i].dir_s, e1, e2);
+      dir_cast_s = (rays[i].dir_s + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
+    }
     if (rays[i].t_offset_s != t_cached) {  // spinning: all beams of a column share one pose
       const PoseRt pose = poses.at(rays[i].t_offset_s);
       R_w_s = pose.R_w_s;
       p_w_s = pose.p_w_s;
       t_cached = rays[i].t_offset_s;
     }
-    const Eigen::Vector3d d_w = R_w_s * dir_cast_s[i];
+    const Eigen::Vector3d d_w = R_w_s * dir_cast_s;
     for (int k = 0; k < 3; ++k) {
       origin_w[3 * i + k] = static_cast<float>(p_w_s[k]);
       dir_w[3 * i + k] = static_cast<float>(d_w[k]);

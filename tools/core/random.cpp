@@ -21,12 +21,6 @@ std::uint64_t derive_stream_seed(std::uint64_t run_seed, RandomStream stream, st
 
 Rng::Rng(std::uint64_t seed) : engine_(mix64(seed), mix64(seed ^ 0xda3e39cb94b95bdbULL)) {}
 
-std::uint64_t Rng::next_u64() { return engine_(); }
-
-double Rng::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-
-double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-
 int Rng::uniform_int(int lo, int hi) {
   const std::uint64_t span = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo) + 1;
   // Rejection sampling removes the modulo bias.
@@ -36,23 +30,6 @@ int Rng::uniform_int(int lo, int hi) {
     r = engine_();
   } while (r >= limit);
   return static_cast<int>(lo + static_cast<std::int64_t>(r % span));
-}
-
-double Rng::normal() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
-  }
-  double u, v, s;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  spare_ = v * f;
-  has_spare_ = true;
-  return u * f;
 }
 
 }  // namespace winta

@@ -4,6 +4,7 @@
 // seed derives from (master seed, run index, stream) by derive_seed(). Changing how many
 // numbers one stream draws never changes another stream. The samplers are our own, so the
 // numbers are identical across standard libraries (std::normal_distribution is not).
+#include <cmath>
 #include <cstdint>
 #include <pcg_random.hpp>
 
@@ -36,11 +37,13 @@ class Rng {
   Rng(std::uint64_t run_seed, RandomStream stream, std::uint64_t sub = 0)
       : Rng(derive_stream_seed(run_seed, stream, sub)) {}
 
-  std::uint64_t next_u64();
-  double uniform();                              // [0, 1) with 53 random bits
-  double uniform(double lo, double hi);          // [lo, hi)
+  // uniform() and normal() are defined here so that they inline: the LiDAR simulator draws
+  // three of them per ray (12 M per default run), and the call overhead showed in profiles.
+  std::uint64_t next_u64() { return engine_(); }
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1), 53 random bits
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }  // [lo, hi)
   int uniform_int(int lo, int hi);               // inclusive range, unbiased
-  double normal();                               // N(0,1), Marsaglia polar method
+  double normal();                               // N(0,1), Marsaglia polar method (see below)
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
   bool bernoulli(double p) { return uniform() < p; }
 
@@ -49,5 +52,24 @@ class Rng {
   bool has_spare_ = false;
   double spare_ = 0.0;
 };
+
+// Marsaglia's polar method: pairs of N(0,1) from uniform points in the unit disc; the second of a
+// pair is kept for the next call.
+inline double Rng::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * uniform() - 1.0;
+    v = 2.0 * uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * f;
+  has_spare_ = true;
+  return u * f;
+}
 
 }  // namespace winta
