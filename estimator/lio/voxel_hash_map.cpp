@@ -2,11 +2,25 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace winta::est {
+
+namespace {
+// Bit pattern of a float and back (std::bit_cast is C++20; the project is C++17).
+std::uint32_t float_bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+float bits_float(std::uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+}  // namespace
 
 VoxelHashMap::VoxelHashMap(const VoxelMapOptions& options)
     : opt_(options),
@@ -89,7 +103,7 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
   std::array<std::int32_t, 27> visited_slot{};
   std::uint64_t n_visited = 0;
   // d2 of the current k-th best; NaN (never >=) while fewer than k points were seen.
-  auto worst_d2 = [&] { return std::bit_cast<float>(static_cast<std::uint32_t>(best[static_cast<std::size_t>(k - 1)] >> 32)); };
+  auto worst_d2 = [&] { return bits_float(static_cast<std::uint32_t>(best[static_cast<std::size_t>(k - 1)] >> 32)); };
   const Eigen::Vector3f s = q * inv_voxel_;
   const Eigen::Vector3i v(static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
                           static_cast<int>(std::floor(s.z())));
@@ -107,7 +121,7 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
     visited_slot[static_cast<std::size_t>(n_visited++)] = slot;
     for (int j = 0; j < count; ++j) {
       const float d2 = (block[j] - q).squaredNorm();
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(d2)) << 32) | tag |
+      const std::uint64_t key = (static_cast<std::uint64_t>(float_bits(d2)) << 32) | tag |
                                 static_cast<std::uint64_t>(j);
       if (key >= best[static_cast<std::size_t>(k - 1)]) continue;  // not among the k best
       // new[i] = old[i-1] if it is above key, else min(old[i], key)
@@ -169,7 +183,7 @@ void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vecto
     const std::uint64_t key = best[static_cast<std::size_t>(i)];
     const std::size_t slot = static_cast<std::size_t>(visited_slot[static_cast<std::size_t>((key >> 8) & 0xFFFFFFu)]);
     out->push_back(points_[slot * static_cast<std::size_t>(cap_) + static_cast<std::size_t>(key & 0xFFu)]);
-    out_d2->push_back(std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32)));
+    out_d2->push_back(bits_float(static_cast<std::uint32_t>(key >> 32)));
   }
 }
 

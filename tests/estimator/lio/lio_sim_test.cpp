@@ -36,9 +36,11 @@ const char* route_for(const std::string& world) {
   return "block_loop";
 }
 
-SimRunResult run(const std::string& world_type, sim::LidarModel model, double duration_s, int laps = 1) {
+SimRunResult run(const std::string& world_type, sim::LidarModel model, double duration_s, int laps = 1,
+                 double street_length_m = 0.0) {
   sim::WorldOptions w;
   w.type = world_type;
+  if (street_length_m > 0.0) w.street_length_m = street_length_m;
   const sim::SimModel sm(w, sim::default_vehicle_options("suv"));
   sim::RouteOptions r;
   r.type = route_for(world_type);
@@ -120,13 +122,15 @@ TEST_P(LioSimCity, ShortRouteDriftWithinBound) {
 INSTANTIATE_TEST_SUITE_P(Models, LioSimCity, ::testing::Values(sim::LidarModel::Mid360, sim::LidarModel::Vlp16),
                          [](const auto& info) { return sim::lidar_model_name(info.param); });
 
-// Bench-style: a ~500 m route per model when LIO_SIM_LONG is set (prints drift and ms/scan).
+// Bench-style: a >= 500 m route per model and world when LIO_SIM_LONG is set (prints drift and
+// ms/scan): the city loop 5 laps, a 600 m canyon street, the campus drive, the open-field figure eight.
 TEST(LioSimBench, LongRoutePrintsDrift) {
   if (std::getenv("LIO_SIM_LONG") == nullptr) GTEST_SKIP() << "set LIO_SIM_LONG=1 for the 500 m runs";
   for (const auto m : {sim::LidarModel::Mid360, sim::LidarModel::Vlp16}) {
     for (const char* world : {"city", "street_canyon", "campus", "open_field"}) {
       try {
-        run(world, m, 75.0, 3);
+        const bool canyon = std::string(world) == "street_canyon";
+        run(world, m, canyon ? 80.0 : 110.0, 5, canyon ? 600.0 : 0.0);
       } catch (const std::exception& e) {
         std::printf("[lio sim %s] skipped: %s\n", world, e.what());
       }
