@@ -187,8 +187,11 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   out.points.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double u_drop = rng.uniform();
+    if (!std::isfinite(t_hit[i])) {  // a miss still consumes its range-noise draw
+      rng.skip_normal();
+      continue;
+    }
     const double noise = rng.normal();
-    if (!std::isfinite(t_hit[i])) continue;
     const double r_true = t_hit[i];
     if (r_true < options_.min_range_m) continue;
     if (options_.grazing_cutoff_deg < 90.0 && cos_inc[i] < cos_cutoff) continue;

@@ -45,6 +45,24 @@ TEST(Random, NormalHasUnitMomentsAndStableValues) {
   EXPECT_NEAR(var, 1.0, 0.02);
 }
 
+// skip_normal() must leave the stream exactly where normal() would: any interleaving of skips and
+// draws gives the same values, bit for bit, as drawing everything (the LiDAR relies on it).
+TEST(Random, SkipNormalAdvancesExactlyLikeNormal) {
+  Rng drawn(77), skipped(77);
+  for (int i = 0; i < 5000; ++i) {
+    const double a = drawn.normal();
+    const bool skip = (i % 3 == 1) || (i % 7 == 0);
+    if (skip) {
+      skipped.skip_normal();
+    } else {
+      EXPECT_EQ(a, skipped.normal()) << "draw " << i;
+    }
+    if (i % 5 == 0) {
+      EXPECT_EQ(drawn.uniform(), skipped.uniform()) << "uniform after draw " << i;
+    }
+  }
+}
+
 TEST(Random, UniformIntCoversRangeWithoutBias) {
   Rng r(9);
   int counts[6] = {0};

@@ -44,13 +44,19 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }  // [lo, hi)
   int uniform_int(int lo, int hi);               // inclusive range, unbiased
   double normal();                               // N(0,1), Marsaglia polar method (see below)
+  // Advances the stream exactly as normal() would, without computing the value (a caller that
+  // must keep its draws aligned but does not need this one: the LiDAR's missed rays). The spare
+  // of a fresh pair is left pending and computed only if a later normal() asks for it.
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
   bool bernoulli(double p) { return uniform() < p; }
+  void skip_normal();
 
  private:
   pcg64 engine_;
   bool has_spare_ = false;
+  bool spare_pending_ = false;  // spare_ not yet computed: it is v * f(s) of the stored pair
   double spare_ = 0.0;
+  double pending_v_ = 0.0, pending_s_ = 0.0;
 };
 
 // Marsaglia's polar method: pairs of N(0,1) from uniform points in the unit disc; the second of a
@@ -58,6 +64,10 @@ class Rng {
 inline double Rng::normal() {
   if (has_spare_) {
     has_spare_ = false;
+    if (spare_pending_) {
+      spare_pending_ = false;
+      return pending_v_ * std::sqrt(-2.0 * std::log(pending_s_) / pending_s_);
+    }
     return spare_;
   }
   double u, v, s;
@@ -70,6 +80,24 @@ inline double Rng::normal() {
   spare_ = v * f;
   has_spare_ = true;
   return u * f;
+}
+
+inline void Rng::skip_normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    spare_pending_ = false;
+    return;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * uniform() - 1.0;
+    v = 2.0 * uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  pending_v_ = v;
+  pending_s_ = s;
+  spare_pending_ = true;
+  has_spare_ = true;
 }
 
 }  // namespace winta
