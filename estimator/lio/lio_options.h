@@ -55,13 +55,21 @@ struct LioOptions {
   double research_trans_m = 0.05;      // [m] ... or more than this since the last search; default 0.05
   double converge_rot_rad = 1e-4;      // [rad] iteration converged below this rotation step; default 1e-4
   double converge_trans_m = 1e-3;      // [m] ... and below this translation step; default 1e-3
-  // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan; 1000 kept the drift of the
-  // paper analogs at 0.01-0.06 % (vs 0.02-0.07 % with 3000) at under half the cost (winta bench lio).
-  int max_registration_points = 1000;  // [-] evenly thinned to at most this many for the update (0 = all); default 1000
+  // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan. The correspondence search
+  // costs ~0.9 us per point here, so the cap sets most of the LIO's cost. Measured with `winta bench
+  // lio` (session 3; drift % of distance, 600 vs 1000 points): default 0.042 vs 0.040, street canyon
+  // 0.015 vs 0.037, building02 0.006 vs 0.012, street02 0.036 vs 0.030, seq001 (Mid-70) 1.42 vs 1.48,
+  // seq002 29.6 vs 29.6; 3000 points were no better than 1000 (session 2). 600 costs 0.35-0.45 ms less per scan.
+  int max_registration_points = 600;   // [-] evenly thinned to at most this many for the update (0 = all); default 600
   double point_sigma_m = 0.05;         // [m] std of one point-to-plane residual; default 0.05
-  double degeneracy_min_eig = 5.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 5
+  // Both thresholds are sums over the registered points (an "effective number of points" along the
+  // weakest direction). The flag scales with max_registration_points (5 at 1000 -> 3 at 600), so a scan
+  // is called degenerate as often as before. The remapping threshold stays 5: lowered to 3 it let weakly
+  // constrained directions into the update and the synthetic room drive's yaw error grew 0.02 -> 0.13 deg
+  // (tests/estimator/lio); at 5 the prior decides there and the drift figures above were measured so.
+  double degeneracy_min_eig = 3.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 3
   double degeneracy_project_eig = 5.0; // [-] pose directions with info eigenvalue (sum h h^T) below this are
-                                       //     left to the IMU prediction; default 5
+                                       //     left to the IMU prediction; default 3
 
   // --- IMU noise (continuous-time densities) ---
   double gyro_noise_rad_s_rthz = 2e-3;     // [rad/s/sqrt(Hz)] angle random walk; default 2e-3
