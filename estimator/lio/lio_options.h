@@ -69,7 +69,7 @@ struct LioOptions {
   // (tests/estimator/lio); at 5 the prior decides there and the drift figures above were measured so.
   double degeneracy_min_eig = 3.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 3
   double degeneracy_project_eig = 5.0; // [-] pose directions with info eigenvalue (sum h h^T) below this are
-                                       //     left to the IMU prediction; default 3
+                                       //     left to the IMU prediction; default 5
 
   // --- IMU noise (continuous-time densities) ---
   double gyro_noise_rad_s_rthz = 2e-3;     // [rad/s/sqrt(Hz)] angle random walk; default 2e-3
