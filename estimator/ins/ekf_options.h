@@ -5,15 +5,21 @@
 //   accel f~ = (I + diag(s_a)) f + b_a + n_a,   n_a white, PSD = vrw^2
 //   b_g, b_a, s_g, s_a: first-order Gauss-Markov, steady-state sigma, correlation time tau
 //   (driving PSD 2 sigma^2 / tau); tau <= 0 means random walk with PSD sigma^2 per second.
+// Optional GNSS position-error model (estimate_gnss_error): the reported variance sigma^2 of an
+// epoch is split into a first-order Gauss-Markov part (gnss_error_fraction * sigma^2, correlation
+// time gnss_error_tau_s, one state per NED axis) and white measurement noise (the rest).
 #include <string>
 #include <vector>
 
 namespace winta::est {
 
 // Offsets of the error-state blocks (3 components each). SG/SA exist only with scale factors.
+// The GNSS position-error block (optional) follows the last IMU block: EkfOptions::gnss_error_index().
 enum StateIndex : int { P_ID = 0, V_ID = 3, PHI_ID = 6, BG_ID = 9, BA_ID = 12, SG_ID = 15, SA_ID = 18 };
 inline constexpr int kStateDimBasic = 15;
 inline constexpr int kStateDimScale = 21;
+inline constexpr int kGnssErrorDim = 3;                           // N, E, D
+inline constexpr int kStateDimMax = kStateDimScale + kGnssErrorDim;  // 24
 
 struct EkfOptions {
   // --- process noise ---
@@ -27,6 +33,13 @@ struct EkfOptions {
   double gyro_scale_sigma_ppm = 1000.0;      // scale-factor GM sigma and initial sigma [ppm]. Default 1000.
   double accel_scale_sigma_ppm = 1000.0;     // [ppm]. Default 1000.
   double scale_tau_s = 3600.0;               // scale-factor correlation time [s]. Default 3600.
+
+  // --- GNSS position error (augmented state; estimator/docs/math.md "GNSS position-error state") ---
+  // RTK residuals (multipath, atmosphere) stay correlated for tens of seconds; treating them as
+  // white lets the filter average them down and become optimistic about its position.
+  bool estimate_gnss_error = false;  // add 3 Gauss-Markov GNSS-error states (N, E, D). Default false.
+  double gnss_error_tau_s = 60.0;         // their correlation time [s], > 0. Default 60 (RTK multipath/atmosphere: 10 s - minutes).
+  double gnss_error_fraction = 0.5;       // correlated share of each epoch's reported variance [-], in (0, 1). Default 0.5.
 
   // --- initial uncertainty (1 sigma) ---
   double init_position_sigma_m = 0.0;        // 0 = take the first GNSS sample's reported sigma [m]. Default 0.
@@ -42,7 +55,9 @@ struct EkfOptions {
 
   // Names every out-of-range field (empty = valid).
   std::vector<std::string> validate() const;
-  int state_dim() const { return estimate_scale_factors ? kStateDimScale : kStateDimBasic; }
+  // offset of the GNSS-error block (valid when estimate_gnss_error)
+  int gnss_error_index() const { return estimate_scale_factors ? kStateDimScale : kStateDimBasic; }
+  int state_dim() const { return gnss_error_index() + (estimate_gnss_error ? kGnssErrorDim : 0); }
 };
 
 }  // namespace winta::est

@@ -52,6 +52,10 @@ std::vector<std::string> EkfOptions::validate() const {
   positive(init_accel_bias_sigma_mg, "init_accel_bias_sigma_mg");
   positive(min_eigenvalue_rel, "min_eigenvalue_rel");
   positive(divergence_position_sigma_m, "divergence_position_sigma_m");
+  positive(gnss_error_tau_s, "gnss_error_tau_s");
+  // 1 would leave no white noise: R = 0 and the GNSS-error state perfectly correlated with dp
+  if (!(gnss_error_fraction > 0.0 && gnss_error_fraction < 1.0))
+    bad.push_back("gnss_error_fraction must be in (0, 1)");
   return bad;
 }
 
@@ -73,16 +77,29 @@ EkfMatrix initial_covariance(const EkfOptions& o, const Eigen::Vector3d& positio
   }
   P(PHI_ID, PHI_ID) = P(PHI_ID + 1, PHI_ID + 1) = rp * rp;
   P(PHI_ID + 2, PHI_ID + 2) = yaw * yaw;
+  if (o.estimate_gnss_error) {
+    // the position comes from one GNSS epoch: dp0 = -(e_GM + e_white), e_G = e_GM. PD for f < 1.
+    const int ge = o.gnss_error_index();
+    for (int i = 0; i < 3; ++i) {
+      const double var_gm = o.gnss_error_fraction * P(P_ID + i, P_ID + i);
+      P(ge + i, ge + i) = var_gm;
+      P(P_ID + i, ge + i) = P(ge + i, P_ID + i) = -var_gm;
+    }
+  }
   return P;
 }
 
 ErrorStateEkf::ErrorStateEkf(const LocalNedFrame& frame, const EkfOptions& options, const NavState& x0,
-                             const ImuErrors& errors0, const EkfMatrix& P0)
-    : options_(options), ins_(frame, x0), errors_(errors0), P_(P0) {
+                             const ImuErrors& errors0, const EkfMatrix& P0, GnssStatus gnss_status0)
+    : options_(options), ins_(frame, x0), errors_(errors0), P_(P0), gnss_error_status_(gnss_status0) {
   const auto bad = options.validate();
   if (!bad.empty()) throw std::runtime_error("EkfOptions: " + join(bad));
   if (P0.rows() != options.state_dim() || P0.cols() != options.state_dim())
     throw std::runtime_error("ErrorStateEkf: P0 has the wrong size");
+  // until the first GNSS update the process sigma is that of the initial position sigma (the first
+  // fix's reported sigma, see initial_covariance), independent of what P0 holds for e_G
+  if (options_.estimate_gnss_error)
+    gnss_error_sigma_n_m_ = std::sqrt(options_.gnss_error_fraction) * P0.diagonal().segment<3>(P_ID).cwiseSqrt();
 }
 
 void ErrorStateEkf::propagate(const ImuSample& raw) {
@@ -135,6 +152,15 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
     qc.segment<3>(SG_ID).setConstant(gm_psd(options_.gyro_scale_sigma_ppm * 1e-6, options_.scale_tau_s));
     qc.segment<3>(SA_ID).setConstant(gm_psd(options_.accel_scale_sigma_ppm * 1e-6, options_.scale_tau_s));
   }
+  // GNSS-error block: decoupled from the rest of F, so it is discretised exactly (the closed form
+  // of a first-order GM process): Phi = e^{-dt/tau} (written as dt F = Phi - 1 so the sparse product
+  // below forms it) and Qd = sigma^2 (1 - Phi^2), added after the trapezoid (its qc is left 0).
+  const int ge = options_.gnss_error_index();
+  const double phi_ge = options_.estimate_gnss_error ? std::exp(-dt / options_.gnss_error_tau_s) : 1.0;
+  if (options_.estimate_gnss_error) {
+    F.block<3, 3>(ge, ge) = ((phi_ge - 1.0) / dt) * Eigen::Matrix3d::Identity();
+    gnss_error_n_m_ *= phi_ge;  // the nominal (expected) error decays the same way
+  }
 
   // discretisation: Phi = I + F dt, Qd = (Phi Qc Phi^T + Qc) dt / 2, P+ = Phi P Phi^T + Qd.
   // F has at most 7 non-zeros per row, so Phi M = M + dt (F M) is formed row by row from F's
@@ -166,6 +192,8 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
   EkfMatrix Qd = phi_Qc_phiT;
   Qd.diagonal() += qc;
   Qd *= 0.5 * dt;
+  if (options_.estimate_gnss_error)
+    Qd.diagonal().segment<3>(ge) += (1.0 - phi_ge * phi_ge) * gnss_error_sigma_n_m_.cwiseAbs2();
   P_ = phi_P_phiT + Qd;
   P_ = 0.5 * (P_ + P_.transpose());
 }
@@ -197,13 +225,32 @@ UpdateResult ErrorStateEkf::update_gnss_position(const GnssSample& gnss, const E
                                                  double sigma_scale, double nis_gate) {
   const NavState& x = ins_.state();
   const Eigen::Vector3d l_n = x.q_n_b * l_b;
-  const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n);
-  // p_ant,true = p + dp + Exp(phi) C l  =>  d/dphi = -[C l x]
+  const Eigen::Vector3d sig = (gnss.sigma_ned_m * sigma_scale).cwiseMax(1e-4);
+  if (!options_.estimate_gnss_error) {
+    const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n);
+    // p_ant,true = p + dp + Exp(phi) C l  =>  d/dphi = -[C l x]
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, dim());
+    H.block<3, 3>(0, P_ID) = Eigen::Matrix3d::Identity();
+    H.block<3, 3>(0, PHI_ID) = -skew(l_n);
+    const Eigen::MatrixXd R = sig.cwiseAbs2().asDiagonal();
+    return update(y, H, R, nis_gate);
+  }
+  // z = p_ant + e_G + w: the reported variance splits into f sigma^2 (Gauss-Markov e_G, from now on
+  // the process's steady-state variance) and (1 - f) sigma^2 (white w, R). Another solution status
+  // is another error process (FLOAT/SINGLE errors are decimetres to metres and unrelated to the FIX
+  // error): the block restarts uncorrelated at its stationary variance.
+  const double f = options_.gnss_error_fraction;
+  const Eigen::Vector3d sigma_gm = std::sqrt(f) * sig;
+  if (gnss.status != gnss_error_status_ && gnss_error_status_ != GnssStatus::None) reset_gnss_error(sigma_gm);
+  gnss_error_status_ = gnss.status;
+  gnss_error_sigma_n_m_ = sigma_gm;
+  const int ge = options_.gnss_error_index();
+  const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n + gnss_error_n_m_);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, dim());
   H.block<3, 3>(0, P_ID) = Eigen::Matrix3d::Identity();
   H.block<3, 3>(0, PHI_ID) = -skew(l_n);
-  const Eigen::Vector3d sig = (gnss.sigma_ned_m * sigma_scale).cwiseMax(1e-4);
-  const Eigen::MatrixXd R = sig.cwiseAbs2().asDiagonal();
+  H.block<3, 3>(0, ge) = Eigen::Matrix3d::Identity();
+  const Eigen::MatrixXd R = ((1.0 - f) * sig.cwiseAbs2()).asDiagonal();
   return update(y, H, R, nis_gate);
 }
 
@@ -253,6 +300,15 @@ void ErrorStateEkf::feedback(const EkfVector& dx) {
     errors_.gyro_scale += dx.segment<3>(SG_ID);
     errors_.accel_scale += dx.segment<3>(SA_ID);
   }
+  if (options_.estimate_gnss_error) gnss_error_n_m_ += dx.segment<3>(options_.gnss_error_index());
+}
+
+void ErrorStateEkf::reset_gnss_error(const Eigen::Vector3d& sigma_gm_ned_m) {
+  const int ge = options_.gnss_error_index();
+  P_.middleRows<3>(ge).setZero();
+  P_.middleCols<3>(ge).setZero();
+  P_.block<3, 3>(ge, ge) = sigma_gm_ned_m.cwiseAbs2().asDiagonal();
+  gnss_error_n_m_.setZero();
 }
 
 void ErrorStateEkf::condition_covariance() {

@@ -1,7 +1,8 @@
 #pragma once
 // Error-state EKF around the strapdown mechanization (KF-GINS class).
 // Error state (offsets P_ID.. in ekf_options.h): dp = p_true - p, dv = v_true - v (both n),
-// phi with C_n_b,true = Exp(phi) C_n_b (small angle in n), db_g, db_a (, ds_g, ds_a) = true - est.
+// phi with C_n_b,true = Exp(phi) C_n_b (small angle in n), db_g, db_a (, ds_g, ds_a) = true - est
+// (, de_G: GNSS position error in n, true - est, with EkfOptions::estimate_gnss_error).
 // After every update the error state is fed back into the nominal state and reset to zero.
 // Updates use the Joseph form; P is symmetrised and its correlation-normalised eigenvalues are
 // floored whenever a Cholesky factorisation fails.
@@ -16,8 +17,8 @@
 
 namespace winta::est {
 
-using EkfMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateDimScale, kStateDimScale>;
-using EkfVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateDimScale, 1>;
+using EkfMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateDimMax, kStateDimMax>;
+using EkfVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateDimMax, 1>;
 
 // Estimated IMU errors, in the sensor model of ekf_options.h.
 struct ImuErrors {
@@ -35,15 +36,20 @@ struct UpdateResult {
 class ErrorStateEkf {
  public:
   // P0 must be state_dim x state_dim (see initial_covariance()). Throws on invalid options.
+  // gnss_status0: status of the GNSS epoch the position was initialised from (the GNSS-error block
+  // of P0 belongs to its error process); None = unknown, the first GNSS update's status is adopted.
   ErrorStateEkf(const LocalNedFrame& frame, const EkfOptions& options, const NavState& x0,
-                const ImuErrors& errors0, const EkfMatrix& P0);
+                const ImuErrors& errors0, const EkfMatrix& P0, GnssStatus gnss_status0 = GnssStatus::None);
 
   // Compensates the raw increments with the estimated IMU errors, integrates them and
   // propagates P with the discretised error model (Phi = I + F dt, trapezoidal Q).
   void propagate(const ImuSample& raw);
 
-  // Antenna position p_G = p + C_n_b l_b; sigma from gnss.sigma_ned_m times sigma_scale.
-  // nis_gate > 0 rejects the epoch (not applied) when its NIS exceeds the gate.
+  // Antenna position p_G = p + C_n_b l_b (+ e_G with the GNSS-error state); sigma from
+  // gnss.sigma_ned_m times sigma_scale. With the GNSS-error state the variance is split into the
+  // Gauss-Markov part (its steady-state variance from here on) and the white R, and a change of
+  // gnss.status starts a new error process (the block is reset). nis_gate > 0 rejects the epoch
+  // (not applied) when its NIS exceeds the gate.
   UpdateResult update_gnss_position(const GnssSample& gnss, const Eigen::Vector3d& p_b_antenna_m,
                                     double sigma_scale = 1.0, double nis_gate = 0.0);
   // Absolute body yaw (ZYX) pseudo-measurement; innovation wrapped to (-pi, pi].
@@ -60,6 +66,8 @@ class ErrorStateEkf {
 
   const NavState& nav() const { return ins_.state(); }
   const ImuErrors& imu_errors() const { return errors_; }
+  // Estimated GNSS position error e_G in n [m] (zero without the GNSS-error state).
+  const Eigen::Vector3d& gnss_error_n_m() const { return gnss_error_n_m_; }
   const EkfMatrix& covariance() const { return P_; }
   int dim() const { return static_cast<int>(P_.rows()); }
   const EkfOptions& options() const { return options_; }
@@ -69,6 +77,7 @@ class ErrorStateEkf {
  private:
   void feedback(const EkfVector& dx);
   void condition_covariance();
+  void reset_gnss_error(const Eigen::Vector3d& sigma_gm_ned_m);
 
   EkfOptions options_;
   Strapdown ins_;
@@ -76,9 +85,16 @@ class ErrorStateEkf {
   EkfMatrix P_;
   Eigen::Vector3d last_omega_b_rad_s_ = Eigen::Vector3d::Zero();  // compensated rate of the last step
   Eigen::Vector3d last_f_b_mps2_ = Eigen::Vector3d::Zero();       // compensated specific force
+  // GNSS-error state (estimate_gnss_error): nominal value, steady-state sigma of its Gauss-Markov
+  // process (from the last GNSS epoch's reported sigma) and the status whose process it models
+  Eigen::Vector3d gnss_error_n_m_ = Eigen::Vector3d::Zero();         // [m]
+  Eigen::Vector3d gnss_error_sigma_n_m_ = Eigen::Vector3d::Zero();   // [m]
+  GnssStatus gnss_error_status_ = GnssStatus::None;
 };
 
-// Diagonal P0 from the options, the position sigma (per axis) and the yaw sigma.
+// Diagonal P0 from the options, the position sigma (per axis) and the yaw sigma. With the
+// GNSS-error state, position_sigma_m is taken as the reported sigma of the epoch the position is
+// initialised from: dp0 = -(e_GM + e_white), so P(e_G) = f sigma^2 and P(dp, e_G) = -f sigma^2.
 EkfMatrix initial_covariance(const EkfOptions& options, const Eigen::Vector3d& position_sigma_m,
                              double yaw_sigma_rad);
 

@@ -75,7 +75,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
   const Initialization init =
       initialize_navigation(frame, in.imu, in.gnss, in.mounting, in.heading_prior, o.init, o.ekf);
   if (!init.ok) return fail(0.0, "initialization: " + init.reason);
-  ErrorStateEkf ekf(frame, o.ekf, init.x0, init.errors0, init.P0);
+  ErrorStateEkf ekf(frame, o.ekf, init.x0, init.errors0, init.P0, in.gnss[init.first_gnss_index].status);
   {
     Event e = make_event(init.x0.t_s, name, "init", init.note);
     const Eigen::Vector3d rpy = euler_from_quat(init.x0.q_n_b) * kRadToDeg;

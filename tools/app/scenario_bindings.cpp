@@ -253,6 +253,9 @@ void bind_ekf(Binder& b, est::EkfOptions& o) {
   b.field("gyro_scale_sigma_ppm", o.gyro_scale_sigma_ppm, kPos, "gyro scale-factor sigma [ppm]");
   b.field("accel_scale_sigma_ppm", o.accel_scale_sigma_ppm, kPos, "accel scale-factor sigma [ppm]");
   b.field("scale_tau_s", o.scale_tau_s, kPos, "scale-factor correlation time [s]");
+  b.field("estimate_gnss_error", o.estimate_gnss_error, "3 Gauss-Markov GNSS position-error states (N, E, D)");
+  b.field("gnss_error_tau_s", o.gnss_error_tau_s, kPos, "GNSS-error correlation time [s]");
+  b.field("gnss_error_fraction", o.gnss_error_fraction, between(0.01, 0.99), "correlated share of the reported GNSS variance [-]");
   b.field("init_position_sigma_m", o.init_position_sigma_m, kNonNeg, "initial position sigma, 0 = GNSS sigma [m]");
   b.field("init_velocity_sigma_mps", o.init_velocity_sigma_mps, kPos, "initial velocity sigma [m/s]");
   b.field("init_roll_pitch_sigma_deg", o.init_roll_pitch_sigma_deg, kPos, "initial roll/pitch sigma [deg]");
