@@ -37,7 +37,7 @@ struct EkfOptions {
   // --- GNSS position error (augmented state; estimator/docs/math.md "GNSS position-error state") ---
   // RTK residuals (multipath, atmosphere) stay correlated for tens of seconds; treating them as
   // white lets the filter average them down and become optimistic about its position.
-  bool estimate_gnss_error = false;  // add 3 Gauss-Markov GNSS-error states (N, E, D). Default false.
+  bool estimate_gnss_error = true;   // add 3 Gauss-Markov GNSS-error states (N, E, D). Default true (18 states).
   double gnss_error_tau_s = 60.0;         // their correlation time [s], > 0. Default 60 (RTK multipath/atmosphere: 10 s - minutes).
   double gnss_error_fraction = 0.5;       // correlated share of each epoch's reported variance [-], in (0, 1). Default 0.5.
 

@@ -16,9 +16,9 @@ endforeach()
 #   winta_vs_baseline: startup gain 0.0006 deg (p 0.0096), recovery -15 % with p 0.0115 > 0.01.
 #   winta_vs_baseline (session 2, consistent filters): startup 0.9935 vs 0.9927 deg (p 7e-4), recovery
 #     0.0324 vs 0.0329 deg (p 0.84): once the filter's yaw is modelled consistently the window adds ~nothing.
-#   nees: HEADING now passes (session 1: 0.22-0.29 < 0.318; fixed by the gyro-bias covariance of the static
-#     initialisation and the presets' IMU noise model: 0.54-0.88). POSITION NEES is now just ABOVE its upper
-#     bound (winta_gil 4.824 vs 4.813, baseline 4.813, gnss_ins 4.53 on seq002_short): the sim's RTK FIX error
-#     is half Gauss-Markov (tau 60 s) and the EKF treats it as white, so it averages it down (optimistic).
-#     The fix is a GNSS-error state in the EKF (open), not a larger bound.
-set_tests_properties(statistical_paper_winta_vs_baseline statistical_paper_nees PROPERTIES WILL_FAIL TRUE)
+# statistical_paper_nees PASSES since session 3 (no longer WILL_FAIL), bounds unchanged: heading was fixed in
+#   session 2 (gyro-bias covariance of the static initialisation, the presets' IMU noise model); position was
+#   optimistic with the white GNSS model (4.78-4.82 vs the 4.813 upper bound: the sim's RTK FIX error is half
+#   Gauss-Markov, tau 60 s, and a white model averages it down) and is 2.75-2.95 with the EKF's GNSS-error
+#   states (estimator.ekf.estimate_gnss_error, default on; estimator/docs/math.md).
+set_tests_properties(statistical_paper_winta_vs_baseline PROPERTIES WILL_FAIL TRUE)

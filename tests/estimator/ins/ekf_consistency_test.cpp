@@ -86,6 +86,7 @@ TEST(EkfConsistency, MeanNeesOfPositionAndHeadingInsideChiSquareBounds) {
   prof.total_s = 90.0;
   const test::SyntheticDrive d = test::make_drive(prof);
   EkfOptions o;
+  o.estimate_gnss_error = false;  // the GNSS noise drawn here is white (GM errors: gnss_error_state_test)
   o.gyro_arw_deg_sqrt_h = 0.15;
   o.accel_vrw_mps_sqrt_h = 0.05;
   o.gyro_bias_sigma_deg_h = 5.0;

@@ -15,6 +15,14 @@ namespace {
 
 const Geodetic kOrigin{0.6, 2.0, 50.0};
 
+// The 15-state filter (no GNSS-error states: their tests are gnss_error_state_test.cpp), for the
+// closed forms below written for H = [I, 0, -[C l x], 0, 0] and R = sigma^2.
+EkfOptions basic() {
+  EkfOptions o;
+  o.estimate_gnss_error = false;
+  return o;
+}
+
 EkfMatrix diag_P(double pos, double vel, double att, double bg, double ba) {
   EkfMatrix P = EkfMatrix::Zero(15, 15);
   for (int i = 0; i < 3; ++i) {
@@ -62,7 +70,7 @@ TEST(ErrorStateEkf, HeadingUpdateMatchesScalarKalmanGain) {
   NavState x0;
   x0.q_n_b = quat_from_euler(0.0, 0.0, 179.0 * kDegToRad);
   const double sp = 2.0 * kDegToRad, sm = 1.0 * kDegToRad;
-  ErrorStateEkf ekf(frame, EkfOptions{}, x0, ImuErrors{}, diag_P(0.1, 0.1, sp, 1e-5, 1e-3));
+  ErrorStateEkf ekf(frame, basic(), x0, ImuErrors{}, diag_P(0.1, 0.1, sp, 1e-5, 1e-3));
   // measurement at -179 deg: the wrapped innovation is +2 deg, not -358 deg
   const UpdateResult u = ekf.update_heading(-179.0 * kDegToRad, sm);
   ASSERT_TRUE(u.applied);
@@ -86,7 +94,7 @@ TEST(ErrorStateEkf, GnssUpdateWithLeverArmKnownAnswer) {
   // (a) attitude known (tiny variance): position moves by K (z - p - C l), K = sp^2 / (sp^2 + sr^2)
   {
     const double sp = 0.3, sr = 0.1;
-    ErrorStateEkf ekf(frame, EkfOptions{}, x0, ImuErrors{}, diag_P(sp, 0.1, 1e-9, 1e-6, 1e-4));
+    ErrorStateEkf ekf(frame, basic(), x0, ImuErrors{}, diag_P(sp, 0.1, 1e-9, 1e-6, 1e-4));
     GnssSample g;
     const Eigen::Vector3d dz(0.2, -0.1, 0.05);
     g.p_n_m = x0.p_n_m + x0.q_n_b * l + dz;
@@ -101,7 +109,7 @@ TEST(ErrorStateEkf, GnssUpdateWithLeverArmKnownAnswer) {
     const double d = 0.01;
     EkfMatrix P0 = diag_P(1e-6, 0.1, 0.1, 1e-6, 1e-4);
     P0(PHI_ID, PHI_ID) = P0(PHI_ID + 1, PHI_ID + 1) = 1e-16;  // roll/pitch known
-    ErrorStateEkf ekf(frame, EkfOptions{}, x0, ImuErrors{}, P0);
+    ErrorStateEkf ekf(frame, basic(), x0, ImuErrors{}, P0);
     GnssSample g;
     g.p_n_m = x0.p_n_m + (so3_exp(Eigen::Vector3d(0, 0, d)) * x0.q_n_b) * l;
     g.sigma_ned_m = Eigen::Vector3d::Constant(1e-5);
@@ -118,7 +126,7 @@ TEST(ErrorStateEkf, BodyVelocityUpdateRecoversYawFromTrack) {
   x0.v_n_mps = Eigen::Vector3d(7.0, 7.0, 0.0);
   x0.q_n_b = quat_from_euler(0.0, 0.0, kPi / 4);
   const double d = 0.02;
-  ErrorStateEkf ekf(frame, EkfOptions{}, x0, ImuErrors{}, diag_P(0.1, 1e-6, 0.1, 1e-6, 1e-4));
+  ErrorStateEkf ekf(frame, basic(), x0, ImuErrors{}, diag_P(0.1, 1e-6, 0.1, 1e-6, 1e-4));
   const Eigen::Quaterniond q_true = so3_exp(Eigen::Vector3d(0, 0, d)) * x0.q_n_b;
   const Eigen::Vector3d v_b = q_true.conjugate() * x0.v_n_mps;
   ASSERT_TRUE(ekf.update_body_velocity(v_b, Eigen::Matrix3d::Identity() * 1e-10).applied);
@@ -130,7 +138,7 @@ TEST(ErrorStateEkf, ScaleFactorStatesLearnAPlantedGyroScaleError) {
   // 21 states: a level body turning at 0.5 rad/s for 60 s with a +2000 ppm z-gyro scale error;
   // heading updates make the yaw drift (= s_gz * 0.5 rad/s) observable, so s_gz is estimated.
   const LocalNedFrame frame(kOrigin);
-  EkfOptions o;
+  EkfOptions o = basic();
   o.estimate_scale_factors = true;
   o.gyro_scale_sigma_ppm = 5000.0;
   ASSERT_EQ(o.state_dim(), 21);
@@ -160,12 +168,12 @@ TEST(ErrorStateEkf, ScaleFactorStatesLearnAPlantedGyroScaleError) {
 
 TEST(ErrorStateEkf, RejectsBadOptionsAndGatesOutliers) {
   const LocalNedFrame frame(kOrigin);
-  EkfOptions bad;
+  EkfOptions bad = basic();
   bad.gyro_arw_deg_sqrt_h = -1.0;
   ASSERT_EQ(bad.validate().size(), 1u);
   EXPECT_NE(bad.validate().front().find("gyro_arw_deg_sqrt_h"), std::string::npos);
   EXPECT_THROW(ErrorStateEkf(frame, bad, NavState{}, ImuErrors{}, diag_P(1, 1, 1, 1, 1)), std::runtime_error);
-  ErrorStateEkf ekf(frame, EkfOptions{}, NavState{}, ImuErrors{}, diag_P(0.01, 0.1, 0.01, 1e-6, 1e-4));
+  ErrorStateEkf ekf(frame, basic(), NavState{}, ImuErrors{}, diag_P(0.01, 0.1, 0.01, 1e-6, 1e-4));
   GnssSample g;
   g.p_n_m = Eigen::Vector3d(5.0, 0, 0);  // 500 sigma away
   g.sigma_ned_m = Eigen::Vector3d::Constant(0.01);

@@ -51,9 +51,12 @@ GnssSample fix_at(double t_s, const Eigen::Vector3d& p_n_m, const Eigen::Vector3
 
 TEST(GnssErrorState, LayoutAndValidation) {
   EkfOptions o;
-  EXPECT_EQ(o.state_dim(), 15);
-  o.estimate_gnss_error = true;
+  EXPECT_TRUE(o.estimate_gnss_error);  // the default
   EXPECT_EQ(o.gnss_error_index(), 15);
+  EXPECT_EQ(o.state_dim(), 18);
+  o.estimate_gnss_error = false;
+  EXPECT_EQ(o.state_dim(), 15);  // the paper's filter
+  o.estimate_gnss_error = true;
   EXPECT_EQ(o.state_dim(), 18);
   o.estimate_scale_factors = true;
   EXPECT_EQ(o.gnss_error_index(), 21);
