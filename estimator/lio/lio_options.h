@@ -56,18 +56,19 @@ struct LioOptions {
   double converge_rot_rad = 1e-4;      // [rad] iteration converged below this rotation step; default 1e-4
   double converge_trans_m = 1e-3;      // [m] ... and below this translation step; default 1e-3
   // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan. The correspondence search
-  // costs ~0.9 us per point here, so the cap sets most of the LIO's cost. Measured with `winta bench
-  // lio` (session 3; drift % of distance, 600 vs 1000 points): default 0.042 vs 0.040, street canyon
-  // 0.015 vs 0.037, building02 0.006 vs 0.012, street02 0.036 vs 0.030, seq001 (Mid-70) 1.42 vs 1.48,
-  // seq002 29.6 vs 29.6; 3000 points were no better than 1000 (session 2). 600 costs 0.35-0.45 ms less per scan.
-  int max_registration_points = 600;   // [-] evenly thinned to at most this many for the update (0 = all); default 600
+  // costs ~0.9 us per point here, so the cap sets most of the LIO's cost. Measured (session 3, drift in
+  // % of distance, 800 / 1000 / 600 points): `winta bench lio` default 0.042 / 0.040 / 0.042, street canyon
+  // 0.015 / 0.037 / 0.015, building02 0.017 / 0.012 / 0.006, street02 0.056 / 0.030 / 0.036, seq001 (Mid-70)
+  // 1.45 / 1.48 / 1.42; the >= 500 m routes of tests/estimator/lio (LIO_SIM_LONG=1) VLP-16 street canyon
+  // 0.389 / 0.415 / 0.539 -- 600 broke the 0.5 % target there, so 800. 3000 was no better than 1000 (session 2).
+  int max_registration_points = 800;   // [-] evenly thinned to at most this many for the update (0 = all); default 800
   double point_sigma_m = 0.05;         // [m] std of one point-to-plane residual; default 0.05
   // Both thresholds are sums over the registered points (an "effective number of points" along the
-  // weakest direction). The flag scales with max_registration_points (5 at 1000 -> 3 at 600), so a scan
-  // is called degenerate as often as before. The remapping threshold stays 5: lowered to 3 it let weakly
-  // constrained directions into the update and the synthetic room drive's yaw error grew 0.02 -> 0.13 deg
-  // (tests/estimator/lio); at 5 the prior decides there and the drift figures above were measured so.
-  double degeneracy_min_eig = 3.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 3
+  // weakest direction). The flag scales with max_registration_points (5 at 1000 -> 4 at 800), so a scan
+  // is called degenerate about as often as before. The remapping threshold stays 5: lowered with the
+  // cap it let weakly constrained directions into the update and the synthetic room drive's yaw error grew
+  // from 0.02 to 0.13-0.18 deg (tests/estimator/lio); at 5 the prior decides there.
+  double degeneracy_min_eig = 4.0;     // [-] flag degenerate if min eig of sum(n n^T) (translation) is below; default 4
   double degeneracy_project_eig = 5.0; // [-] pose directions with info eigenvalue (sum h h^T) below this are
                                        //     left to the IMU prediction; default 5
 

@@ -126,8 +126,11 @@ INSTANTIATE_TEST_SUITE_P(Models, LioSimCity, ::testing::Values(sim::LidarModel::
 // ms/scan): the city loop 5 laps, a 600 m canyon street, the campus drive, the open-field figure eight.
 TEST(LioSimBench, LongRoutePrintsDrift) {
   if (std::getenv("LIO_SIM_LONG") == nullptr) GTEST_SKIP() << "set LIO_SIM_LONG=1 for the 500 m runs";
+  // LIO_SIM_ONLY=<world>:<model> runs one case (e.g. street_canyon:vlp16) with the default options.
+  const char* only = std::getenv("LIO_SIM_ONLY");
   for (const auto m : {sim::LidarModel::Mid360, sim::LidarModel::Vlp16}) {
     for (const char* world : {"city", "street_canyon", "campus", "open_field"}) {
+      if (only != nullptr && std::string(only) != std::string(world) + ":" + sim::lidar_model_name(m)) continue;
       try {
         const bool canyon = std::string(world) == "street_canyon";
         run(world, m, canyon ? 80.0 : 110.0, 5, canyon ? 600.0 : 0.0);
