@@ -140,6 +140,7 @@ OdometrySample LidarInertialOdometry::make_output(const UpdateReport& rep) const
   Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity();
   J.topLeftCorner<3, 3>() = x_.R_l_b;
   o.cov_pose = J * x_.P.topLeftCorner<6, 6>() * J.transpose();
+  o.cov_vel_l = x_.P.block<3, 3>(kVel, kVel);  // dv is already in l
   o.degeneracy_min_eig = rep.min_eig_translation;
   o.degenerate = rep.degenerate;
   return o;

@@ -7,6 +7,8 @@ add_library(winta_methods STATIC
   gnss_only.cpp
   lio_only.cpp
   fused_methods.cpp
+  lio_velocity_covariance.cpp
+  lio_drift_model.cpp
 )
 winta_target_defaults(winta_methods)
 target_link_libraries(winta_methods PUBLIC winta_core winta_ins winta_wintagil Eigen3::Eigen)

@@ -24,6 +24,14 @@ std::vector<std::string> EstimatorOptions::validate() const {
   if (!(nhc_sigma_mps >= 0.0) || !std::isfinite(nhc_sigma_mps)) bad.push_back("nhc_sigma_mps must be >= 0");
   positive(lio_velocity_sigma_mps, "lio_velocity_sigma_mps");
   positive(lio_update_rate_hz, "lio_update_rate_hz");
+  auto nonneg = [&](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) bad.push_back(std::string(name) + " must be >= 0");
+  };
+  nonneg(lio_drift_yaw_rad2_per_m, "lio_drift_yaw_rad2_per_m");
+  nonneg(lio_drift_pos_h_m2_per_m, "lio_drift_pos_h_m2_per_m");
+  nonneg(lio_drift_pos_v_m2_per_m, "lio_drift_pos_v_m2_per_m");
+  if (!(lio_drift_degenerate_factor >= 1.0) || !std::isfinite(lio_drift_degenerate_factor))
+    bad.push_back("lio_drift_degenerate_factor must be >= 1");
   if (!(course_min_speed_mps >= 0.0)) bad.push_back("course_min_speed_mps must be >= 0");
   return bad;
 }

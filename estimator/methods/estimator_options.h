@@ -39,9 +39,19 @@ struct EstimatorOptions {
   double nhc_sigma_mps = 0.0;
 
   // --- LIO relative-motion updates (baseline, winta_*) ---
-  double lio_velocity_sigma_mps = 0.05;    // per-axis sigma of the LIO body velocity R_l_b^T v_l [m/s]. Default 0.05.
+  // The update's covariance is the LIO's own velocity covariance rotated into the body, with its
+  // eigenvalues floored at this sigma^2 (lio_velocity_covariance.h). Default 0.05.
+  double lio_velocity_sigma_mps = 0.05;    // floor of the per-axis sigma of the LIO body velocity R_l_b^T v_l [m/s].
+  bool lio_velocity_use_covariance = true; // use the LIO's velocity covariance (false: the floor alone, as before). Default true.
   double lio_update_rate_hz = 10.0;        // at most this many LIO updates per second [Hz]. Default 10.
   bool lio_skip_degenerate = true;         // do not use samples flagged degenerate. Default true.
+
+  // --- lio_only: drift of the dead-reckoned LIO (random walk in distance; lio_drift_model.h) ---
+  // Defaults calibrated from the LIO's measured drift on the paper analogs (math.md, "lio_only drift model").
+  double lio_drift_yaw_rad2_per_m = 0.0;     // yaw variance per metre travelled [rad^2/m]. Default 0.
+  double lio_drift_pos_h_m2_per_m = 0.0;     // horizontal position variance per axis per metre [m^2/m]. Default 0.
+  double lio_drift_pos_v_m2_per_m = 0.0;     // vertical position variance per metre [m^2/m]. Default 0.
+  double lio_drift_degenerate_factor = 1.0;  // a metre covered by a degenerate scan counts this many times [-]. Default 1.
 
   // --- gnss_only ---
   double course_min_speed_mps = 1.0;       // the GNSS course gives the lever-arm yaw above this speed [m/s]. Default 1.

@@ -1,11 +1,14 @@
 // lio_only: the LIO trajectory placed in n with the initial alignment only (the paper's
 // FAST-LIO column): R_n_l = Rz(psi0) with psi0 = prior body yaw - LIO body yaw at the start
 // epoch (the first usable GNSS epoch, as for the EKF), translation from that epoch's GNSS
-// position minus the rotated lever arm. No further correction.
+// position minus the rotated lever arm. No further correction. Its covariance is absolute: the
+// LIO's local covariance, the heading prior acting about the start point, the start fix, and the
+// drift accumulated since the start (random walk in distance, lio_drift_model.h).
 #include <algorithm>
 #include <cmath>
 
 #include "core/rotation.h"
+#include "estimator/methods/lio_drift_model.h"
 #include "estimator/methods/methods_internal.h"
 
 namespace winta::est::detail {
@@ -54,6 +57,12 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
 
   const double s2 = in.heading_prior.sigma_rad * in.heading_prior.sigma_rad;
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
+  LioDriftModel dm;
+  dm.yaw_rad2_per_m = o.lio_drift_yaw_rad2_per_m;
+  dm.pos_h_m2_per_m = o.lio_drift_pos_h_m2_per_m;
+  dm.pos_v_m2_per_m = o.lio_drift_pos_v_m2_per_m;
+  dm.degenerate_factor = o.lio_drift_degenerate_factor;
+  LioDriftAccumulator drift(dm);  // starts at the first output at or after the start epoch g0
   for (const auto& s : in.lio) {
     if (!s.p_l_m.allFinite() || !s.q_l_b.coeffs().allFinite()) {
       r.failed = true;
@@ -67,11 +76,14 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
     p.q_n_b = (Eigen::Quaterniond(R_n_l) * s.q_l_b).normalized();
     p.v_n_mps = R_n_l * s.v_l_mps;
     // LIO covariance rotated into n plus the heading prior's effect (yaw about the start point)
+    // plus the drift since g0
+    if (s.t_s >= g0.t_s) drift.add(p.p_n_m, s.degenerate);
     p.has_covariance = true;
-    p.cov_attitude_rad2 = R_n_l * s.cov_pose.block<3, 3>(0, 0) * R_n_l.transpose() + s2 * ez * ez.transpose();
+    p.cov_attitude_rad2 = R_n_l * s.cov_pose.block<3, 3>(0, 0) * R_n_l.transpose() +
+                          (s2 + drift.yaw_variance_rad2()) * ez * ez.transpose();
     const Eigen::Vector3d lever = ez.cross(p.p_n_m - p_n0);
     p.cov_position_m2 = R_n_l * s.cov_pose.block<3, 3>(3, 3) * R_n_l.transpose() + s2 * lever * lever.transpose() +
-                        g0.sigma_ned_m.cwiseAbs2().asDiagonal().toDenseMatrix();
+                        g0.sigma_ned_m.cwiseAbs2().asDiagonal().toDenseMatrix() + drift.position_covariance_m2();
     r.trajectory.samples.push_back(p);
   }
   return r;

@@ -138,6 +138,11 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
       m.metrics.values["lio_final_drift_pct"] = d.final_position_error_pct;
       m.metrics.values["lio_segment_drift_pct"] = d.segment_translation_drift_pct;
       m.metrics.values["lio_max_abs_yaw_error_deg"] = d.max_abs_yaw_error_deg;
+      // what the lio_only drift model is calibrated from (math.md, "lio_only drift model")
+      m.metrics.values["lio_distance_m"] = d.distance_m;
+      m.metrics.values["lio_final_position_error_m"] = d.final_position_error_m;
+      m.metrics.values["lio_final_yaw_error_deg"] = d.final_yaw_error_deg;
+      m.metrics.values["lio_segment_yaw_drift_deg_per_100m"] = d.segment_yaw_drift_deg_per_100m;
     }
     r.times.metrics_s += seconds_since(t0);
     r.methods.push_back(std::move(m));

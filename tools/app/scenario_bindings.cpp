@@ -358,7 +358,15 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
   b.field("zupt_static_start", o.zupt_static_start, "zero-velocity updates during the static start");
   b.field("zupt_sigma_mps", o.zupt_sigma_mps, kPos, "ZUPT sigma [m/s]");
   b.field("nhc_sigma_mps", o.nhc_sigma_mps, kNonNeg, "non-holonomic constraint sigma (body lateral/vertical velocity), 0 = off [m/s]");
-  b.field("lio_velocity_sigma_mps", o.lio_velocity_sigma_mps, kPos, "LIO velocity update sigma [m/s]");
+  b.field("lio_velocity_sigma_mps", o.lio_velocity_sigma_mps, kPos, "floor of the LIO velocity update sigma [m/s]");
+  b.field("lio_velocity_use_covariance", o.lio_velocity_use_covariance,
+          "LIO velocity update uses the LIO's velocity covariance (floored); off = the floor alone");
+  b.field("lio_drift_yaw_rad2_per_m", o.lio_drift_yaw_rad2_per_m, kNonNeg, "lio_only: yaw drift variance per metre [rad^2/m]");
+  b.field("lio_drift_pos_h_m2_per_m", o.lio_drift_pos_h_m2_per_m, kNonNeg,
+          "lio_only: horizontal position drift variance per axis per metre [m^2/m]");
+  b.field("lio_drift_pos_v_m2_per_m", o.lio_drift_pos_v_m2_per_m, kNonNeg, "lio_only: vertical position drift variance per metre [m^2/m]");
+  b.field("lio_drift_degenerate_factor", o.lio_drift_degenerate_factor, between(1.0, 1e6),
+          "lio_only: weight of a metre covered by a degenerate scan in the drift model [-]");
   b.field("lio_update_rate_hz", o.lio_update_rate_hz, kPos, "max LIO updates per second [Hz]");
   b.field("lio_skip_degenerate", o.lio_skip_degenerate, "skip degenerate LIO samples");
   b.field("course_min_speed_mps", o.course_min_speed_mps, kPos, "gnss_only: course used above this speed [m/s]");

@@ -13,7 +13,12 @@ struct OdometrySample {
   Eigen::Vector3d v_l_mps = Eigen::Vector3d::Zero();           // body velocity in l
   // Pose covariance, order [rotation (rad, small angle in l), position (m, in l)]. Eq. (11) uses
   // the trace of its position block.
+  // This covariance is LOCAL: the LIO's filter treats its map as truth, so it does not grow with the
+  // drift of the pose over distance (lio_only adds that itself: estimator/methods/lio_drift_model.h).
   Eigen::Matrix<double, 6, 6> cov_pose = Eigen::Matrix<double, 6, 6>::Identity() * 1e-4;
+  // Velocity covariance in l [m^2/s^2] (the LIO filter's P block of v_l); grows in directions the
+  // scans do not constrain. All zeros = not reported (e.g. a replayed TUM trajectory).
+  Eigen::Matrix3d cov_vel_l = Eigen::Matrix3d::Zero();
   double degeneracy_min_eig = 0.0;  // smallest eigenvalue of the point-to-plane information (translation part)
   bool degenerate = false;          // the registration was ill-conditioned for this scan
 };
