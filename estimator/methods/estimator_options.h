@@ -43,15 +43,22 @@ struct EstimatorOptions {
   // eigenvalues floored at this sigma^2 (lio_velocity_covariance.h). Default 0.05.
   double lio_velocity_sigma_mps = 0.05;    // floor of the per-axis sigma of the LIO body velocity R_l_b^T v_l [m/s].
   bool lio_velocity_use_covariance = true; // use the LIO's velocity covariance (false: the floor alone, as before). Default true.
+  // The velocity error's correlation time: each update's covariance is multiplied by
+  // (1 + rho) / (1 - rho), rho = exp(-dt / tau), dt the interval since the previous LIO update
+  // (lio_velocity_covariance.h); 0 = off (white, as before) [s]. Default 0.
+  double lio_velocity_correlation_s = 0.0;
   double lio_update_rate_hz = 10.0;        // at most this many LIO updates per second [Hz]. Default 10.
   bool lio_skip_degenerate = true;         // do not use samples flagged degenerate. Default true.
 
   // --- lio_only: drift of the dead-reckoned LIO (random walk in distance; lio_drift_model.h) ---
-  // Defaults calibrated from the LIO's measured drift on the paper analogs (math.md, "lio_only drift model").
-  double lio_drift_yaw_rad2_per_m = 0.0;     // yaw variance per metre travelled [rad^2/m]. Default 0.
-  double lio_drift_pos_h_m2_per_m = 0.0;     // horizontal position variance per axis per metre [m^2/m]. Default 0.
-  double lio_drift_pos_v_m2_per_m = 0.0;     // vertical position variance per metre [m^2/m]. Default 0.
-  double lio_drift_degenerate_factor = 1.0;  // a metre covered by a degenerate scan counts this many times [-]. Default 1.
+  // Defaults: moment fits over 8 Mid-360 runs of building02/street02 (tools/calibrate_lio_drift.py,
+  // math.md "lio_only drift model"): sigma after 100 m = 0.043 deg yaw, 2.1 cm per horizontal axis, 5.1 cm vertical.
+  double lio_drift_yaw_rad2_per_m = 5.7e-9;  // yaw variance per metre travelled [rad^2/m]. Default 5.7e-9.
+  double lio_drift_pos_h_m2_per_m = 4.5e-6;  // horizontal position variance per axis per metre [m^2/m]. Default 4.5e-6.
+  double lio_drift_pos_v_m2_per_m = 2.6e-5;  // vertical position variance per metre [m^2/m]. Default 2.6e-5.
+  // 10: the LIO's own velocity variance is ~12x larger on degenerate than on good Mid-70 scans
+  // (6.6 vs 1.9 cm/s); the measured Mid-70 drift needs far more (it is a scale error, not a walk: math.md).
+  double lio_drift_degenerate_factor = 10.0; // a metre covered by a degenerate scan counts this many times [-]. Default 10.
 
   // --- gnss_only ---
   double course_min_speed_mps = 1.0;       // the GNSS course gives the lever-arm yaw above this speed [m/s]. Default 1.

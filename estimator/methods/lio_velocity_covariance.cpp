@@ -1,6 +1,7 @@
 #include "estimator/methods/lio_velocity_covariance.h"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 namespace winta::est {
 
@@ -15,6 +16,12 @@ Eigen::Matrix3d lio_body_velocity_covariance(const OdometrySample& sample, doubl
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C_b);
   const Eigen::Vector3d lam = eig.eigenvalues().cwiseMax(floor2);
   return eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+double correlated_noise_inflation(double dt_s, double tau_s) {
+  if (!(tau_s > 0.0) || !(dt_s > 0.0)) return 1.0;
+  const double rho = std::exp(-dt_s / tau_s);
+  return (1.0 + rho) / (1.0 - rho);
 }
 
 }  // namespace winta::est

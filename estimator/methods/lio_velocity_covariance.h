@@ -19,4 +19,12 @@ namespace winta::est {
 
 Eigen::Matrix3d lio_body_velocity_covariance(const OdometrySample& sample, double sigma_floor_mps);
 
+// The LIO velocity error is not white at the update rate: consecutive outputs share the map and
+// the filter's own smoothing (measured: integrated autocorrelation of 2-45 outputs at 10 Hz, math.md).
+// Modelled as first-order Gauss-Markov with correlation time tau, a sequence of updates dt apart
+// carries the information of a white sequence whose variance is (1 + rho) / (1 - rho) times larger,
+// rho = exp(-dt / tau) (the long-window variance of the mean of an AR(1) sequence). Returns that
+// factor; 1 when tau <= 0 (off).
+double correlated_noise_inflation(double dt_s, double tau_s);
+
 }  // namespace winta::est

@@ -22,11 +22,12 @@ struct Fixture {
   EstimatorInput input;
 };
 
-Fixture make_fixture(bool gnss_noise) {
+Fixture make_fixture(bool gnss_noise, double turn_rate_rad_s = test::DriveProfile{}.turn_rate_rad_s) {
   test::DriveProfile prof;
   prof.static_s = 5.0;
   prof.total_s = 60.0;
   prof.yaw0_rad = 0.4;
+  prof.turn_rate_rad_s = turn_rate_rad_s;
   Fixture f;
   f.drive = test::make_drive(prof);
   f.input.origin = f.drive.origin;
@@ -112,6 +113,64 @@ TEST(Methods, LioOnlyWithExactPriorAndPerfectLioReproducesTruth) {
     ASSERT_LT((p.p_n_m - x.p_n_m).norm(), 1e-6) << p.t_s;
     ASSERT_LT(so3_log(p.q_n_b * x.q_n_b.conjugate()).norm(), 1e-9) << p.t_s;
   }
+}
+
+TEST(Methods, LioOnlyCovarianceOnAStraightDriveIsTheDriftModelClosedForm) {
+  // no turns: after the static start the drive is a straight line at yaw0; exact prior (sigma 0),
+  // perfect LIO with cov_pose = 1e-6 I; GNSS sigma (1, 1, 2) cm at the start epoch
+  Fixture f = make_fixture(false, 0.0);
+  f.input.heading_prior.sigma_rad = 0.0;
+  EstimatorOptions o;
+  o.lio_drift_yaw_rad2_per_m = 4e-8;
+  o.lio_drift_pos_h_m2_per_m = 3e-6;
+  o.lio_drift_pos_v_m2_per_m = 2e-5;
+  const MethodResult r = run_method(MethodId::LioOnly, f.input, o);
+  ASSERT_FALSE(r.failed) << r.failure_reason;
+  const PoseSample& first = r.trajectory.samples.front();
+  const PoseSample& last = r.trajectory.samples.back();
+  const Eigen::Vector3d dp = last.p_n_m - first.p_n_m;  // static until the start epoch: the drift starts here
+  const double d = dp.norm();
+  ASSERT_GT(d, 200.0);
+  const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ(), u = dp / d, lat = ez.cross(u);
+  ASSERT_LT(std::abs(u.z()), 1e-9);
+  const Eigen::Matrix3d expect = 1e-6 * Eigen::Matrix3d::Identity() + Eigen::Vector3d(1e-4, 1e-4, 4e-4).asDiagonal().toDenseMatrix() +
+                                 o.lio_drift_pos_h_m2_per_m * d * (Eigen::Matrix3d::Identity() - ez * ez.transpose()) +
+                                 o.lio_drift_pos_v_m2_per_m * d * ez * ez.transpose() +
+                                 o.lio_drift_yaw_rad2_per_m * d * d * d / 3.0 * lat * lat.transpose();
+  EXPECT_LT((last.cov_position_m2 - expect).norm(), 1e-9 * expect.norm()) << last.cov_position_m2 << "\n" << expect;
+  EXPECT_NEAR(last.cov_attitude_rad2(2, 2), 1e-6 + o.lio_drift_yaw_rad2_per_m * d, 1e-12);
+  // with the densities at 0 the covariance is the local one again (the session-2 behaviour)
+  EstimatorOptions off = o;
+  off.lio_drift_yaw_rad2_per_m = off.lio_drift_pos_h_m2_per_m = off.lio_drift_pos_v_m2_per_m = 0.0;
+  const MethodResult r0 = run_method(MethodId::LioOnly, f.input, off);
+  EXPECT_LT((r0.trajectory.samples.back().cov_position_m2 - 1e-6 * Eigen::Matrix3d::Identity() -
+             Eigen::Vector3d(1e-4, 1e-4, 4e-4).asDiagonal().toDenseMatrix()).norm(), 1e-12);
+}
+
+TEST(Methods, FusedLioVelocityUpdateIsWeightedByTheLioVelocityCovariance) {
+  // A LIO velocity with a 0.3 m/s sideways error: with its true (huge) covariance reported the
+  // baseline must ignore it (equal to gnss_ins); with no covariance reported (floor 0.05 m/s
+  // alone) the same error pulls the baseline off.
+  Fixture f = make_fixture(true);
+  for (auto& l : f.input.lio) l.v_l_mps += l.q_l_b * Eigen::Vector3d(0.0, 0.3, 0.0);
+  const MethodResult ins = run_method(MethodId::GnssIns, f.input, EstimatorOptions{});
+  ASSERT_FALSE(ins.failed);
+  auto max_diff = [&](const MethodResult& r) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < std::min(r.trajectory.samples.size(), ins.trajectory.samples.size()); ++i)
+      worst = std::max(worst, (r.trajectory.samples[i].p_n_m - ins.trajectory.samples[i].p_n_m).norm());
+    return worst;
+  };
+  Fixture big = f;
+  for (auto& l : big.input.lio) l.cov_vel_l = Eigen::Matrix3d::Identity() * 1e8;
+  const MethodResult r_big = run_method(MethodId::Baseline, big.input, EstimatorOptions{});
+  const MethodResult r_floor = run_method(MethodId::Baseline, f.input, EstimatorOptions{});
+  ASSERT_FALSE(r_big.failed || r_floor.failed);
+  ASSERT_EQ(r_big.trajectory.samples.size(), ins.trajectory.samples.size());
+  std::printf("baseline vs gnss_ins, max position difference: LIO cov 1e8 %.2e m, floor only %.3f m\n", max_diff(r_big),
+              max_diff(r_floor));
+  EXPECT_LT(max_diff(r_big), 1e-4);
+  EXPECT_GT(max_diff(r_floor), 100.0 * max_diff(r_big));
 }
 
 TEST(Methods, FusedMethodsTrackTheTruth) {
