@@ -140,5 +140,48 @@ TEST(LidarInertialOdometry, OpenFieldReportsDegeneracyWithoutNaN) {
   EXPECT_LT(r.max_tilt_err_deg, 0.5);
 }
 
+// The velocity covariance the fused methods use (OdometrySample::cov_vel_l): in the open field the
+// planes (ground only) leave the horizontal position unconstrained, the iterated update drops
+// those directions and the IMU propagation decides there, so the horizontal velocity variance
+// must grow; the vertical one stays held by the ground. In the room every direction is held.
+TEST(LidarInertialOdometry, VelocityCovarianceGrowsAlongTheUnconstrainedAxes) {
+  const double t_end = 12.0;
+  const auto m = circle_in_room(t_end);
+  const DriveResult field = drive(winta::test::open_field(), m, t_end, 0.02);
+  const DriveResult room = drive(winta::test::structured_room(), m, t_end, 0.02);
+  auto at = [](const DriveResult& r, double t) {
+    for (const auto& o : r.out)
+      if (o.t_s >= t) return o;
+    return r.out.back();
+  };
+  const double t0 = 1.6;  // the static start ends at 1.5 s
+  const OdometrySample f0 = at(field, t0), f1 = field.out.back(), r1 = room.out.back();
+  auto horiz = [](const OdometrySample& o) { return o.cov_vel_l.topLeftCorner<2, 2>().trace() / 2.0; };
+  // honesty: the horizontal velocity error of the open field's second half against its sigma
+  double e2 = 0.0, s2 = 0.0;
+  int n = 0;
+  for (const auto& o : field.out) {
+    if (o.t_s < 0.5 * t_end) continue;
+    e2 += 0.5 * (o.v_l_mps - m.v_l_mps(o.t_s)).head<2>().squaredNorm();
+    s2 += horiz(o);
+    ++n;
+  }
+  std::printf("[velocity cov] open field, second half: rms horizontal velocity error %.4f m/s, rms sigma %.4f m/s\n",
+              std::sqrt(e2 / n), std::sqrt(s2 / n));
+  std::printf("[velocity cov] open field: horizontal sigma %.4f -> %.4f m/s (t %.1f -> %.1f s), vertical %.4f; "
+              "room: horizontal %.4f, vertical %.4f m/s\n",
+              std::sqrt(horiz(f0)), std::sqrt(horiz(f1)), f0.t_s, f1.t_s, std::sqrt(f1.cov_vel_l(2, 2)),
+              std::sqrt(horiz(r1)), std::sqrt(r1.cov_vel_l(2, 2)));
+  EXPECT_NEAR((f1.cov_vel_l - f1.cov_vel_l.transpose()).norm(), 0.0, 1e-12);
+  // unconstrained horizontal: grows from the static start's 0.06 m/s (measured: 0.13 m/s at 12 s, not
+  // monotonic: the tilt the ground holds takes some back), and stays honest (measured error 0.11 m/s
+  // rms vs sigma 0.20 m/s over the second half)
+  EXPECT_GT(horiz(f1), 2.0 * horiz(f0));
+  EXPECT_LT(std::sqrt(e2 / n), 2.0 * std::sqrt(s2 / n));
+  EXPECT_GT(horiz(f1), 10.0 * f1.cov_vel_l(2, 2));
+  // a structured room holds it: far below the open field's
+  EXPECT_LT(horiz(r1), 0.2 * horiz(f1));
+}
+
 }  // namespace
 }  // namespace winta::est
