@@ -193,12 +193,12 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
           // body velocity from the LIO: v_b = R_l_b^T v_l does not depend on the yaw of l in n
           const Eigen::Vector3d v_b = l.q_l_b.conjugate() * v_lio[ev.index];
           // the LIO's velocity covariance rotated into b, floored at sigma^2 (lio_velocity_covariance.h)
-          // and inflated for the error's time correlation over the interval since the last update
+          // after inflating it for the error's time correlation over the interval since the last update
           const double dt_upd = last_lio_update_t > -1e299 ? ev.t_s - last_lio_update_t : 1.0 / o.lio_update_rate_hz;
-          const Eigen::Matrix3d cov = (o.lio_velocity_use_covariance
-                                           ? lio_body_velocity_covariance(l, o.lio_velocity_sigma_mps)
-                                           : Eigen::Matrix3d::Identity() * std::pow(o.lio_velocity_sigma_mps, 2)) *
-                                      correlated_noise_inflation(dt_upd, o.lio_velocity_correlation_s);
+          const double infl = correlated_noise_inflation(dt_upd, o.lio_velocity_correlation_s);
+          const Eigen::Matrix3d cov = o.lio_velocity_use_covariance
+                                          ? lio_body_velocity_covariance(l, o.lio_velocity_sigma_mps, infl)
+                                          : Eigen::Matrix3d::Identity() * std::pow(o.lio_velocity_sigma_mps, 2);
           if (ekf.update_body_velocity(v_b, cov).applied) ++n_lio;
           last_lio_update_t = ev.t_s;
           break;

@@ -17,7 +17,10 @@
 
 namespace winta::est {
 
-Eigen::Matrix3d lio_body_velocity_covariance(const OdometrySample& sample, double sigma_floor_mps);
+// `inflation` (>= 1, see correlated_noise_inflation) multiplies the LIO's block before the floor:
+// C = V max(inflation * Lambda, floor^2) V^T with C_b = V Lambda V^T.
+Eigen::Matrix3d lio_body_velocity_covariance(const OdometrySample& sample, double sigma_floor_mps,
+                                             double inflation = 1.0);
 
 // The LIO velocity error is not white at the update rate: consecutive outputs share the map and
 // the filter's own smoothing (measured: integrated autocorrelation of 2-45 outputs at 10 Hz, math.md).
