@@ -362,7 +362,7 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
   b.field("lio_velocity_use_covariance", o.lio_velocity_use_covariance,
           "LIO velocity update uses the LIO's velocity covariance (floored); off = the floor alone");
   b.field("lio_velocity_correlation_s", o.lio_velocity_correlation_s, between(0.0, 1e3),
-          "correlation time of the LIO velocity error; inflates each update by (1+rho)/(1-rho), 0 = off [s]");
+          "correlation time of the LIO velocity error: its covariance x (1+rho)/(1-rho) before the floor, 0 = off [s]");
   b.field("lio_drift_yaw_rad2_per_m", o.lio_drift_yaw_rad2_per_m, kNonNeg, "lio_only: yaw drift variance per metre [rad^2/m]");
   b.field("lio_drift_pos_h_m2_per_m", o.lio_drift_pos_h_m2_per_m, kNonNeg,
           "lio_only: horizontal position drift variance per axis per metre [m^2/m]");

@@ -31,6 +31,11 @@ TEST(LioVelocityCovariance, IsTheLioBlockRotatedToBodyWithEigenvaluesFloored) {
   const Eigen::Matrix3d expect = V * Eigen::Vector3d(0.09, floor * floor, 0.04).asDiagonal() * V.transpose();
   const Eigen::Matrix3d got = lio_body_velocity_covariance(s, floor);
   EXPECT_LT((got - expect).norm(), 1e-12) << got;
+  // the correlation inflation multiplies the LIO's eigenvalues before the floor: 4 * 1e-4 < 0.05^2 stays floored
+  const Eigen::Matrix3d expect4 = V * Eigen::Vector3d(0.36, floor * floor, 0.16).asDiagonal() * V.transpose();
+  EXPECT_LT((lio_body_velocity_covariance(s, floor, 4.0) - expect4).norm(), 1e-12);
+  const Eigen::Matrix3d expect40 = V * Eigen::Vector3d(3.6, 4e-3, 1.6).asDiagonal() * V.transpose();
+  EXPECT_LT((lio_body_velocity_covariance(s, floor, 40.0) - expect40).norm(), 1e-12);
   // a floor below every eigenvalue leaves the rotated block unchanged
   EXPECT_LT((lio_body_velocity_covariance(s, 0.005) - P_b).norm(), 1e-12);
   // no reported covariance (a replayed TUM file): the floor alone
