@@ -56,6 +56,13 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
   r.events.push_back(e);
 
   const double s2 = in.heading_prior.sigma_rad * in.heading_prior.sigma_rad;
+  // The prior's yaw error d rotates the whole trajectory about the start antenna position g0 (t_n is
+  // fixed by it): p - g0 -> Rz(d) (p - g0). With d ~ N(0, s2) the error (Rz(d) - I) r has, exactly,
+  // E[sin^2 d] (e_D x r)(e_D x r)^T + E[(1 - cos d)^2] r r^T (the cross term is odd in d). The
+  // second-order (radial) part matters: at s = 4 deg it is 12 cm at 50 m from g0, where the radial
+  // sigma is a few cm. E[sin^2 d] = (1 - e^(-2 s2)) / 2, E[(1 - cos d)^2] = 3/2 - 2 e^(-s2/2) + e^(-2 s2) / 2.
+  const double e_sin2 = 0.5 * (1.0 - std::exp(-2.0 * s2));
+  const double e_1mcos2 = 1.5 - 2.0 * std::exp(-0.5 * s2) + 0.5 * std::exp(-2.0 * s2);
   const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ();
   LioDriftModel dm;
   dm.yaw_rad2_per_m = o.lio_drift_yaw_rad2_per_m;
@@ -81,8 +88,11 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
     p.has_covariance = true;
     p.cov_attitude_rad2 = R_n_l * s.cov_pose.block<3, 3>(0, 0) * R_n_l.transpose() +
                           (s2 + drift.yaw_variance_rad2()) * ez * ez.transpose();
-    const Eigen::Vector3d lever = ez.cross(p.p_n_m - p_n0);
-    p.cov_position_m2 = R_n_l * s.cov_pose.block<3, 3>(3, 3) * R_n_l.transpose() + s2 * lever * lever.transpose() +
+    Eigen::Vector3d r_h = p.p_n_m - g0.p_n_m;
+    r_h.z() = 0.0;
+    const Eigen::Vector3d lever = ez.cross(r_h);
+    p.cov_position_m2 = R_n_l * s.cov_pose.block<3, 3>(3, 3) * R_n_l.transpose() + e_sin2 * lever * lever.transpose() +
+                        e_1mcos2 * r_h * r_h.transpose() +
                         g0.sigma_ned_m.cwiseAbs2().asDiagonal().toDenseMatrix() + drift.position_covariance_m2();
     r.trajectory.samples.push_back(p);
   }

@@ -21,4 +21,9 @@ endforeach()
 #     bound (winta_gil 4.824 vs 4.813, baseline 4.813, gnss_ins 4.53 on seq002_short): the sim's RTK FIX error
 #     is half Gauss-Markov (tau 60 s) and the EKF treats it as white, so it averages it down (optimistic).
 #     The fix is a GNSS-error state in the EKF (open), not a larger bound.
-set_tests_properties(statistical_paper_winta_vs_baseline statistical_paper_nees PROPERTIES WILL_FAIL TRUE)
+#   nees (session 3, h1-lio-cov): PASSES again, expectation flipped: the LIO velocity update now uses the
+#     LIO's velocity covariance inflated for its time correlation (estimator/docs/math.md, "LIO
+#     covariances"); on seq002_short position NEES gnss_ins 4.529, baseline 4.453, winta_gil 4.460 < 4.813,
+#     heading 0.39-0.54 > 0.318. gnss_ins (no LIO) is unchanged and 6 % under the bound: the white-RTK
+#     optimism above is still there.
+set_tests_properties(statistical_paper_winta_vs_baseline PROPERTIES WILL_FAIL TRUE)
