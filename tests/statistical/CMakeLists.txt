@@ -21,4 +21,6 @@ endforeach()
 #   optimistic with the white GNSS model (4.78-4.82 vs the 4.813 upper bound: the sim's RTK FIX error is half
 #   Gauss-Markov, tau 60 s, and a white model averages it down) and is 2.75-2.95 with the EKF's GNSS-error
 #   states (estimator.ekf.estimate_gnss_error, default on; estimator/docs/math.md).
+#   The LIO velocity update also uses the LIO's velocity covariance inflated for its time correlation
+#   (session 3, estimator/docs/math.md "LIO covariances"); with both changes the check passes (see results/README.md).
 set_tests_properties(statistical_paper_winta_vs_baseline PROPERTIES WILL_FAIL TRUE)
