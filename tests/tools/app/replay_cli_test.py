@@ -83,7 +83,10 @@ try:
 
     # 2. Export -> replay reproduces the simulated run's gnss_ins.
     exp, rdir, pdir = (os.path.join(tmp, n) for n in ("export", "run", "replay"))
-    sets = ["--set", "estimator.initial_heading_error_deg=0"]
+    # The KF-GINS GNSS format carries no fix status, and the EKF's GNSS-error states restart on
+    # every status change (estimator/docs/math.md): with them on, the run (FIX/FLOAT/SINGLE from the
+    # simulator) and the replay (one status) would differ by design, not by a reader error.
+    sets = ["--set", "estimator.initial_heading_error_deg=0", "--set", "estimator.ekf.estimate_gnss_error=false"]
     methods = ["gnss_ins", "lio_only", "baseline"]
     run(["export", SCEN, "--seed", SEED, "--out", exp] + sets, expect=0)
     run(["run", SCEN, "--seed", SEED, "--out", rdir] + sets + ["--set", "estimator.methods=" + json.dumps(methods)],
