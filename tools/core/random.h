@@ -52,6 +52,14 @@ class Rng {
   void skip_normal();
 
  private:
+  // The polar method's rejection step: a uniform point (u, v) in the unit disc, s = u^2 + v^2 > 0.
+  void draw_disc_point(double* u, double* v, double* s) {
+    do {
+      *u = 2.0 * uniform() - 1.0;
+      *v = 2.0 * uniform() - 1.0;
+      *s = *u * *u + *v * *v;
+    } while (*s >= 1.0 || *s == 0.0);
+  }
   pcg64 engine_;
   bool has_spare_ = false;
   bool spare_pending_ = false;  // spare_ not yet computed: it is v * f(s) of the stored pair
@@ -71,11 +79,7 @@ inline double Rng::normal() {
     return spare_;
   }
   double u, v, s;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
+  draw_disc_point(&u, &v, &s);
   const double f = std::sqrt(-2.0 * std::log(s) / s);
   spare_ = v * f;
   has_spare_ = true;
@@ -89,11 +93,7 @@ inline void Rng::skip_normal() {
     return;
   }
   double u, v, s;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
+  draw_disc_point(&u, &v, &s);
   pending_v_ = v;
   pending_s_ = s;
   spare_pending_ = true;
