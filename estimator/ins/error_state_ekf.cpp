@@ -226,31 +226,27 @@ UpdateResult ErrorStateEkf::update_gnss_position(const GnssSample& gnss, const E
   const NavState& x = ins_.state();
   const Eigen::Vector3d l_n = x.q_n_b * l_b;
   const Eigen::Vector3d sig = (gnss.sigma_ned_m * sigma_scale).cwiseMax(1e-4);
-  if (!options_.estimate_gnss_error) {
-    const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n);
-    // p_ant,true = p + dp + Exp(phi) C l  =>  d/dphi = -[C l x]
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, dim());
-    H.block<3, 3>(0, P_ID) = Eigen::Matrix3d::Identity();
-    H.block<3, 3>(0, PHI_ID) = -skew(l_n);
-    const Eigen::MatrixXd R = sig.cwiseAbs2().asDiagonal();
-    return update(y, H, R, nis_gate);
-  }
-  // z = p_ant + e_G + w: the reported variance splits into f sigma^2 (Gauss-Markov e_G, from now on
-  // the process's steady-state variance) and (1 - f) sigma^2 (white w, R). Another solution status
-  // is another error process (FLOAT/SINGLE errors are decimetres to metres and unrelated to the FIX
-  // error): the block restarts uncorrelated at its stationary variance.
-  const double f = options_.gnss_error_fraction;
-  const Eigen::Vector3d sigma_gm = std::sqrt(f) * sig;
-  if (gnss.status != gnss_error_status_ && gnss_error_status_ != GnssStatus::None) reset_gnss_error(sigma_gm);
-  gnss_error_status_ = gnss.status;
-  gnss_error_sigma_n_m_ = sigma_gm;
-  const int ge = options_.gnss_error_index();
-  const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n + gnss_error_n_m_);
+  // p_ant,true = p + dp + Exp(phi) C l  =>  d/dphi = -[C l x]
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, dim());
   H.block<3, 3>(0, P_ID) = Eigen::Matrix3d::Identity();
   H.block<3, 3>(0, PHI_ID) = -skew(l_n);
-  H.block<3, 3>(0, ge) = Eigen::Matrix3d::Identity();
-  const Eigen::MatrixXd R = ((1.0 - f) * sig.cwiseAbs2()).asDiagonal();
+  double white_share = 1.0;  // of the reported variance, the part that goes into R
+  if (options_.estimate_gnss_error) {
+    // z = p_ant + e_G + w: the reported variance splits into f sigma^2 (Gauss-Markov e_G, from now on
+    // the process's steady-state variance) and (1 - f) sigma^2 (white w, R). Another solution status
+    // is another error process (FLOAT/SINGLE errors are decimetres to metres and unrelated to the FIX
+    // error): the block restarts uncorrelated at its stationary variance.
+    const double f = options_.gnss_error_fraction;
+    const Eigen::Vector3d sigma_gm = std::sqrt(f) * sig;
+    if (gnss.status != gnss_error_status_ && gnss_error_status_ != GnssStatus::None) reset_gnss_error(sigma_gm);
+    gnss_error_status_ = gnss.status;
+    gnss_error_sigma_n_m_ = sigma_gm;
+    H.block<3, 3>(0, options_.gnss_error_index()) = Eigen::Matrix3d::Identity();
+    white_share = 1.0 - f;
+  }
+  // gnss_error_n_m_ stays zero when the states are off
+  const Eigen::Vector3d y = gnss.p_n_m - (x.p_n_m + l_n + gnss_error_n_m_);
+  const Eigen::MatrixXd R = (white_share * sig.cwiseAbs2()).asDiagonal();
   return update(y, H, R, nis_gate);
 }
 
