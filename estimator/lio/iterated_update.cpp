@@ -23,8 +23,9 @@ struct Correspondence {
 };
 
 // kNN + plane fit for every point at pose (R, p).
-void search(const LioOptions& opt, const VoxelHashMap& map, const std::vector<Eigen::Vector3f>& points_b,
-            const Eigen::Matrix3d& R, const Eigen::Vector3d& p, std::vector<Correspondence>* corr) {
+// Returns how many were answered by a cached voxel plane.
+std::size_t search(const LioOptions& opt, const VoxelHashMap& map, const std::vector<Eigen::Vector3f>& points_b,
+                   const Eigen::Matrix3d& R, const Eigen::Vector3d& p, std::vector<Correspondence>* corr) {
   corr->assign(points_b.size(), Correspondence{});
   const Eigen::Matrix3f Rf = R.cast<float>();
   const Eigen::Vector3f pf = p.cast<float>();
@@ -33,8 +34,18 @@ void search(const LioOptions& opt, const VoxelHashMap& map, const std::vector<Ei
   std::vector<float> nb_d2;
   nb.reserve(16);
   nb_d2.reserve(16);
+  std::size_t voxel_plane_hits = 0;
   for (std::size_t i = 0; i < points_b.size(); ++i) {
     const Eigen::Vector3f q_l = Rf * points_b[i] + pf;
+    if (opt.voxel_planes) {
+      if (const Plane* vp = map.voxel_plane(q_l)) {
+        (*corr)[i].normal = vp->normal;
+        (*corr)[i].d = vp->d;
+        (*corr)[i].valid = true;
+        ++voxel_plane_hits;
+        continue;
+      }
+    }
     map.knn(q_l, opt.knn, &nb, &nb_d2);
     if (static_cast<int>(nb.size()) < opt.knn || nb_d2.back() > max_d2) continue;
     const Plane plane = fit_plane(nb, opt.plane_threshold_m, opt.plane_min_extent_m);
@@ -43,6 +54,7 @@ void search(const LioOptions& opt, const VoxelHashMap& map, const std::vector<Ei
     (*corr)[i].d = plane.d;
     (*corr)[i].valid = true;
   }
+  return voxel_plane_hits;
 }
 }  // namespace
 
@@ -63,7 +75,11 @@ UpdateReport iterated_update(const LioOptions& opt, const VoxelHashMap& map, con
   for (int iter = 0; iter < opt.max_iterations; ++iter) {
     if (need_search) {
       const auto t0 = Clock::now();
-      search(opt, map, points_b, xj.R_l_b, xj.p_l_m, &corr);
+      const std::size_t hits = search(opt, map, points_b, xj.R_l_b, xj.p_l_m, &corr);
+      if (timings) {
+        timings->queries += points_b.size();
+        timings->voxel_plane_hits += hits;
+      }
       R_search = xj.R_l_b;
       p_search = xj.p_l_m;
       ++rep.searches;

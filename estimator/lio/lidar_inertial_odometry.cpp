@@ -29,6 +29,9 @@ VoxelMapOptions map_options(const LioOptions& o) {
   m.max_points_per_voxel = o.map_max_points_per_voxel;
   m.min_point_spacing_m = o.map_min_point_spacing_m;
   m.neighbours = o.neighbour_voxels;
+  m.plane_min_points = o.voxel_plane_min_points;
+  m.plane_threshold_m = o.voxel_plane_threshold_m;
+  m.plane_min_extent_m = o.plane_min_extent_m;
   return m;
 }
 }  // namespace

@@ -27,6 +27,8 @@ std::vector<std::string> LioOptions::validate() const {
   need(max_neighbour_dist_m > 0, "max_neighbour_dist_m must be > 0");
   need(plane_threshold_m > 0, "plane_threshold_m must be > 0");
   need(plane_min_extent_m >= 0, "plane_min_extent_m must be >= 0");
+  need(voxel_plane_min_points >= 3 && voxel_plane_min_points <= 255, "voxel_plane_min_points must be in [3, 255]");
+  need(voxel_plane_threshold_m > 0, "voxel_plane_threshold_m must be > 0");
   need(residual_gate >= 0 && residual_gate < 1, "residual_gate must be in [0, 1)");
   need(max_iterations >= 1 && max_iterations <= 20, "max_iterations must be in [1, 20]");
   need(research_rot_rad >= 0 && research_trans_m >= 0, "research_rot_rad/research_trans_m must be >= 0");

@@ -49,6 +49,12 @@ struct LioOptions {
   double max_neighbour_dist_m = 2.236; // [m] reject if the k-th neighbour is farther (sqrt 5); default 2.236
   double plane_threshold_m = 0.1;      // [m] every neighbour within this of the fitted plane; default 0.1
   double plane_min_extent_m = 0.2;     // [m] neighbours' std along the 2nd principal axis (not a line); default 0.2
+  // Correspondences from cached per-voxel planes first (VoxelMap-style; VoxelHashMap::voxel_plane):
+  // a point whose map voxel holds >= voxel_plane_min_points points that pass the plane tests above
+  // is matched to that voxel's plane, and only the rest run kNN + fit.
+  bool voxel_planes = true;            // [-] default true
+  int voxel_plane_min_points = 8;      // [-] points a voxel needs for its own plane; default 8
+  double voxel_plane_threshold_m = 0.05;  // [m] every point of the voxel within this of its plane; default 0.05
   double residual_gate = 0.9;          // [-] FAST-LIO score 1 - 0.9|r|/sqrt(|q|) must exceed this; default 0.9
   int max_iterations = 4;              // [-] iterations of the iterated update; default 4
   double research_rot_rad = 0.005;     // [rad] re-run the kNN search if the pose moved more than this; default 0.005

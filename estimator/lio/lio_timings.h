@@ -10,6 +10,8 @@ struct LioTimings {
   std::uint64_t used_points = 0;    // downsampled points offered to the registration
   std::uint64_t iterations = 0;     // iterated-update iterations run
   std::uint64_t searches = 0;       // kNN correspondence searches run (<= iterations)
+  std::uint64_t queries = 0;        // correspondence queries (points x searches)
+  std::uint64_t voxel_plane_hits = 0;  // ... answered by a cached voxel plane (the rest ran kNN + fit)
   double propagate_s = 0.0;         // IMU propagation (mean + covariance)
   double deskew_s = 0.0;            // per-point motion compensation to the scan end
   double downsample_s = 0.0;        // voxel downsampling

@@ -6,15 +6,18 @@
 namespace winta::est {
 
 Plane fit_plane(const std::vector<Eigen::Vector3f>& points, double threshold_m, double min_extent_m) {
+  return fit_plane(points.data(), points.size(), threshold_m, min_extent_m);
+}
+
+Plane fit_plane(const Eigen::Vector3f* points, std::size_t n, double threshold_m, double min_extent_m) {
   Plane plane;
-  const std::size_t n = points.size();
   if (n < 3) return plane;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p.cast<double>();
+  for (std::size_t i = 0; i < n; ++i) mean += points[i].cast<double>();
   mean /= static_cast<double>(n);
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector3d d = p.cast<double>() - mean;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = points[i].cast<double>() - mean;
     scatter.noalias() += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
@@ -25,8 +28,8 @@ Plane fit_plane(const std::vector<Eigen::Vector3f>& points, double threshold_m, 
   if (ev(1) < min_extent_m * min_extent_m * static_cast<double>(n)) return plane;
   plane.normal = eig.eigenvectors().col(0).normalized();
   plane.d = -plane.normal.dot(mean);
-  for (const auto& p : points) {
-    if (std::abs(plane.normal.dot(p.cast<double>()) + plane.d) > threshold_m) return plane;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(plane.normal.dot(points[i].cast<double>()) + plane.d) > threshold_m) return plane;
   }
   plane.valid = plane.normal.allFinite() && std::isfinite(plane.d);
   return plane;

@@ -1,6 +1,7 @@
 #pragma once
 // Least-squares plane through a few map points, as used by point-to-plane registration.
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 namespace winta::est {
@@ -18,5 +19,7 @@ struct Plane {
 // collinear, their "normal" is arbitrary (often horizontal on the ground), and such rings move
 // with the sensor, so they would pull the pose back towards the previous scan.
 Plane fit_plane(const std::vector<Eigen::Vector3f>& points, double threshold_m, double min_extent_m = 0.0);
+// The same for n points starting at points (a map voxel's block).
+Plane fit_plane(const Eigen::Vector3f* points, std::size_t n, double threshold_m, double min_extent_m = 0.0);
 
 }  // namespace winta::est

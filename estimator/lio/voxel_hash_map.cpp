@@ -55,6 +55,8 @@ void VoxelHashMap::insert(const std::vector<Eigen::Vector3f>& points) {
       keys_.push_back(key);
       coords_.push_back(v);
       counts_.push_back(0);
+      planes_.emplace_back();
+      fitted_count_.push_back(0);
       points_.resize(points_.size() + static_cast<std::size_t>(cap_));
     }
     std::uint8_t& count = counts_[static_cast<std::size_t>(slot)];
@@ -78,6 +80,8 @@ void VoxelHashMap::remove_far(const Eigen::Vector3f& centre, float radius_m) {
       keys_[w] = keys_[i];
       coords_[w] = coords_[i];
       counts_[w] = counts_[i];
+      planes_[w] = planes_[i];
+      fitted_count_[w] = fitted_count_[i];
       std::copy_n(&points_[i * static_cast<std::size_t>(cap_)], cap_, &points_[w * static_cast<std::size_t>(cap_)]);
     }
     ++w;
@@ -85,8 +89,25 @@ void VoxelHashMap::remove_far(const Eigen::Vector3f& centre, float radius_m) {
   keys_.resize(w);
   coords_.resize(w);
   counts_.resize(w);
+  planes_.resize(w);
+  fitted_count_.resize(w);
   points_.resize(w * static_cast<std::size_t>(cap_));
   rebuild_index();
+}
+
+const Plane* VoxelHashMap::voxel_plane(const Eigen::Vector3f& q) const {
+  const Eigen::Vector3i v = voxel_index(q, inv_voxel_);
+  const std::int32_t found = index_.find(pack_voxel_key(v.x(), v.y(), v.z()));
+  if (found == FlatKeyIndex::kEmpty) return nullptr;
+  const auto slot = static_cast<std::size_t>(found);
+  const std::uint8_t count = counts_[slot];
+  if (count < opt_.plane_min_points) return nullptr;
+  if (fitted_count_[slot] != count) {
+    planes_[slot] = fit_plane(&points_[slot * static_cast<std::size_t>(cap_)], count, opt_.plane_threshold_m,
+                              opt_.plane_min_extent_m);
+    fitted_count_[slot] = count;
+  }
+  return planes_[slot].valid ? &planes_[slot] : nullptr;
 }
 
 void VoxelHashMap::knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>* out,

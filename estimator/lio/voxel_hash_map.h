@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "estimator/lio/lio_options.h"
+#include "estimator/lio/plane_fit.h"
 #include "estimator/lio/voxel_key.h"
 
 namespace winta::est {
@@ -16,6 +17,10 @@ struct VoxelMapOptions {
   int max_points_per_voxel = 20;   // [-] capacity of one voxel; default 20
   double min_point_spacing_m = 0.2;  // [m] minimum spacing of points in one voxel; default 0.2
   NeighbourVoxels neighbours = NeighbourVoxels::Octant8;  // voxels searched by knn(); default Octant8
+  // voxel_plane(): a voxel's plane needs this many points and passes fit_plane's tests with these
+  int plane_min_points = 8;          // [-] default 8
+  double plane_threshold_m = 0.1;    // [m] default 0.1
+  double plane_min_extent_m = 0.2;   // [m] default 0.2
 };
 
 class VoxelHashMap {
@@ -30,6 +35,14 @@ class VoxelHashMap {
   // Up to k nearest stored points among the neighbour voxels of q, sorted by distance.
   // out / out_d2 are resized to the number found (<= k <= 16).
   void knn(const Eigen::Vector3f& q, int k, std::vector<Eigen::Vector3f>* out, std::vector<float>* out_d2) const;
+
+  // The plane of the voxel that contains q, fitted to that voxel's own points (a VoxelMap-style
+  // plane cache, Yuan et al. 2022). A voxel is refitted only when it gained points since its last
+  // fit, and voxels stop growing once full, so on a settled map a query costs one hash lookup
+  // instead of a kNN search and a fit. nullptr when the voxel is absent, holds fewer than
+  // plane_min_points, or is not planar (a corner, a pole, a tree): callers then fall back to knn().
+  // The cache makes this const method non-reentrant: one odometry owns and queries its map.
+  const Plane* voxel_plane(const Eigen::Vector3f& q) const;
 
   std::size_t num_voxels() const { return counts_.size(); }
   std::size_t num_points() const;
@@ -47,6 +60,8 @@ class VoxelHashMap {
   std::vector<Eigen::Vector3i> coords_;      // per voxel slot, integer voxel coordinates
   std::vector<std::uint8_t> counts_;         // per voxel slot, points stored (<= cap_)
   std::vector<Eigen::Vector3f> points_;      // cap_ points per voxel slot
+  mutable std::vector<Plane> planes_;        // per voxel slot, the cached fit (voxel_plane)
+  mutable std::vector<std::uint8_t> fitted_count_;  // per voxel slot, counts_ when planes_ was fitted
 };
 
 }  // namespace winta::est

@@ -321,6 +321,9 @@ void bind_lio(Binder& b, est::LioOptions& o) {
   b.field("max_neighbour_dist_m", o.max_neighbour_dist_m, kPos, "reject a plane if the k-th neighbour is farther [m]");
   b.field("plane_min_extent_m", o.plane_min_extent_m, kNonNeg, "neighbours' std along the 2nd principal axis [m]");
   b.field("residual_gate", o.residual_gate, between(0.0, 1.0), "FAST-LIO residual score gate [-]");
+  b.field("voxel_planes", o.voxel_planes, "match points to cached per-voxel planes before kNN");
+  b.field("voxel_plane_min_points", o.voxel_plane_min_points, between(3, 255), "points a map voxel needs for its own plane [-]");
+  b.field("voxel_plane_threshold_m", o.voxel_plane_threshold_m, kPos, "every point of a voxel within this of its plane [m]");
   b.field("max_registration_points", o.max_registration_points, between(0, 1000000), "points per registration, 0 = all");
   b.field("degeneracy_project_eig", o.degeneracy_project_eig, kNonNeg, "pose directions with less information are left to the IMU [-]");
   b.field("plane_threshold_m", o.plane_threshold_m, kPos, "plane fit threshold [m]");

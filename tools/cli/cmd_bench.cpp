@@ -97,6 +97,7 @@ json bench_lio(const app::Scenario& s) {
           {"ms_per_scan", t.ms_per_scan()},
           {"searches_per_scan", t.searches / scans},
           {"iterations_per_scan", t.iterations / scans},
+          {"voxel_plane_hit_fraction", t.queries ? static_cast<double>(t.voxel_plane_hits) / t.queries : 0.0},
           {"scans_per_s", t.total_s() > 0 ? t.scans / t.total_s() : 0.0},
           {"split_ms_per_scan",
            {{"propagate", 1e3 * t.propagate_s / scans}, {"deskew", 1e3 * t.deskew_s / scans},

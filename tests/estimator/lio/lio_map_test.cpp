@@ -128,6 +128,62 @@ TEST(VoxelHashMap, CapacitySpacingAndRemoval) {
   EXPECT_TRUE(got.empty());
 }
 
+// Points of the plane z = 2.3 on a 3 x 3 lattice 0.3 m apart over the map voxel (0, 0, 2), so they
+// span the plane (fit_plane's extent test).
+std::vector<Eigen::Vector3f> voxel_floor_points(int n) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(0.2f + 0.3f * (i % 3), 0.2f + 0.3f * (i / 3), 2.3f);
+  return pts;
+}
+
+TEST(VoxelHashMap, VoxelPlaneIsThePlaneAtItsKnownDistance) {
+  VoxelMapOptions mo;
+  mo.max_points_per_voxel = 16;
+  mo.plane_min_points = 8;
+  VoxelHashMap map(mo);
+  map.insert(voxel_floor_points(8));
+  const Plane* plane = map.voxel_plane({0.6f, 0.4f, 2.9f});  // anywhere inside that voxel
+  ASSERT_NE(plane, nullptr);
+  // n . x + d = 0 with |n| = 1: the plane z = 2.3, i.e. n = +-e_z and d = -+2.3
+  EXPECT_NEAR(std::abs(plane->normal.z()), 1.0, 1e-9);
+  EXPECT_NEAR(plane->normal.dot(Eigen::Vector3d(0.6, 0.4, 2.9)) + plane->d, 0.6 * plane->normal.z(), 1e-6);
+  EXPECT_EQ(map.voxel_plane({0.5f, 0.5f, 1.5f}), nullptr);  // an empty voxel
+}
+
+TEST(VoxelHashMap, VoxelPlaneNeedsEnoughPlanarPointsAndIsRefitted) {
+  VoxelMapOptions mo;
+  mo.max_points_per_voxel = 16;
+  mo.plane_min_points = 8;
+  mo.plane_threshold_m = 0.05;
+  VoxelHashMap map(mo);
+  map.insert(voxel_floor_points(7));
+  EXPECT_EQ(map.voxel_plane({0.5f, 0.5f, 2.5f}), nullptr);  // 7 < plane_min_points
+  map.insert({{0.5f, 0.8f, 2.3f}});
+  ASSERT_NE(map.voxel_plane({0.5f, 0.5f, 2.5f}), nullptr);  // 8: fitted now
+  // A point 0.4 m off the plane (a pole in a ground voxel): the cached fit is stale and the refit
+  // fails the threshold, so the voxel no longer answers (the caller falls back to kNN).
+  map.insert({{0.8f, 0.8f, 2.7f}});
+  EXPECT_EQ(map.voxel_plane({0.5f, 0.5f, 2.5f}), nullptr);
+}
+
+TEST(VoxelHashMap, VoxelPlanesSurvivePruning) {
+  VoxelMapOptions mo;
+  mo.max_points_per_voxel = 16;
+  VoxelHashMap map(mo);
+  std::vector<Eigen::Vector3f> pts;
+  for (int vx = -20; vx <= 20; vx += 10)
+    for (const Eigen::Vector3f& p : voxel_floor_points(8)) pts.push_back(p + Eigen::Vector3f(static_cast<float>(vx), 0.f, 0.f));
+  map.insert(pts);
+  for (int vx = -20; vx <= 20; vx += 10) ASSERT_NE(map.voxel_plane({vx + 0.5f, 0.5f, 2.5f}), nullptr);
+  map.remove_far({10.f, 0.f, 2.f}, 15.0f);  // keeps the voxels at x = 0, 10, 20
+  EXPECT_EQ(map.voxel_plane({-19.5f, 0.5f, 2.5f}), nullptr);
+  for (int vx = 0; vx <= 20; vx += 10) {
+    const Plane* plane = map.voxel_plane({vx + 0.5f, 0.5f, 2.5f});
+    ASSERT_NE(plane, nullptr);
+    EXPECT_NEAR(std::abs(plane->normal.dot(Eigen::Vector3d(vx + 0.5, 0.5, 2.3)) + plane->d), 0.0, 1e-6);
+  }
+}
+
 TEST(PlaneFit, RecoversKnownPlane) {
   const Eigen::Vector3d n = Eigen::Vector3d(1, 2, -2).normalized();
   const double d = -3.0;
