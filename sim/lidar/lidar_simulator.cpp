@@ -7,6 +7,7 @@
 
 #include "core/random.h"
 #include "core/rotation.h"
+#include "sim/lidar/rotate3.h"
 
 namespace winta::sim {
 namespace {
@@ -24,8 +25,8 @@ Eigen::Matrix3d C_enu_ned() {
 // (3e-4 rad at 1.5 rad/s and 0.2 ms), so the matrix lerp leaves the rotation orthonormal to
 // O(delta^2 / 8) ~ 1e-8: far below float ray precision, and it saves a slerp per Livox ray.
 struct PoseRt {
-  Eigen::Vector3d p_w_s;
-  Eigen::Matrix3d R_w_s;
+  Eigen::Vector3d p_w_s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_w_s = Eigen::Matrix3d::Zero();
 };
 
 class PoseSampler {
@@ -35,21 +36,49 @@ class PoseSampler {
     if (spacing_ > 0.0) {
       const int n = static_cast<int>(std::ceil(span_s / spacing_)) + 2;
       knots_.reserve(n);
-      for (int k = 0; k < n; ++k) knots_.push_back(exact(t_start_ + k * spacing_));
+      for (int k = 0; k < n; ++k) knots_.push_back({exact(t_start_ + k * spacing_), PoseRt{}});
+      // the differences to the next knot once per knot, not once per ray (same bits: b - a is
+      // what the lerp computed every time)
+      for (int k = 0; k + 1 < n; ++k) {
+        knots_[k].delta.p_w_s = knots_[k + 1].pose.p_w_s - knots_[k].pose.p_w_s;
+        knots_[k].delta.R_w_s = knots_[k + 1].pose.R_w_s - knots_[k].pose.R_w_s;
+      }
     }
   }
 
+  // Linear between knots (false: exact truth at every time, spacing_s == 0).
+  bool interpolates() const { return spacing_ > 0.0; }
+
   PoseRt at(double t_offset_s) const {
-    if (spacing_ <= 0.0) return exact(t_start_ + t_offset_s);
-    const double u = std::max(0.0, t_offset_s) / spacing_;
-    const std::size_t k = std::min(static_cast<std::size_t>(u), knots_.size() - 2);
-    const double f = u - static_cast<double>(k);
-    const PoseRt& a = knots_[k];
-    const PoseRt& b = knots_[k + 1];
-    return {a.p_w_s + f * (b.p_w_s - a.p_w_s), a.R_w_s + f * (b.R_w_s - a.R_w_s)};
+    if (!interpolates()) return exact(t_start_ + t_offset_s);
+    const Lerp l = locate(t_offset_s);
+    return {l.knot->pose.p_w_s + l.f * l.knot->delta.p_w_s, l.knot->pose.R_w_s + l.f * l.knot->delta.R_w_s};
+  }
+
+  // The ray from the pose at t_offset_s (interpolates() only), the matrix never formed in memory:
+  // the same numbers as at() followed by R * dir_s.
+  void cast_ray(double t_offset_s, const Eigen::Vector3d& dir_s, Eigen::Vector3d& origin_w, Eigen::Vector3d& dir_w) const {
+    const Lerp l = locate(t_offset_s);
+    origin_w = l.knot->pose.p_w_s + l.f * l.knot->delta.p_w_s;
+    dir_w = rotate3_lerped(l.knot->pose.R_w_s, l.knot->delta.R_w_s, l.f, dir_s);
   }
 
  private:
+  struct Knot {
+    PoseRt pose;
+    PoseRt delta;  // next knot's pose minus this one (zero at the last knot)
+  };
+  struct Lerp {
+    const Knot* knot;
+    double f;  // fraction of the way to the next knot
+  };
+
+  Lerp locate(double t_offset_s) const {
+    const double u = std::max(0.0, t_offset_s) / spacing_;
+    const std::size_t k = std::min(static_cast<std::size_t>(u), knots_.size() - 2);
+    return {&knots_[k], u - static_cast<double>(k)};
+  }
+
   PoseRt exact(double t_s) const {
     const SensorPoseW pose = sensor_pose_w(truth_.interpolate(t_s), mounting_);
     return {pose.p_w_s, pose.q_w_s.toRotationMatrix()};
@@ -59,7 +88,7 @@ class PoseSampler {
   const Mounting& mounting_;
   double t_start_;
   double spacing_;
-  std::vector<PoseRt> knots_;
+  std::vector<Knot> knots_;
 };
 
 // Unit vectors e1, e2 completing d to an orthonormal basis.
@@ -67,6 +96,16 @@ void orthonormal_basis(const Eigen::Vector3d& d, Eigen::Vector3d& e1, Eigen::Vec
   const Eigen::Vector3d a = std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   e1 = d.cross(a).normalized();
   e2 = d.cross(e1);
+}
+
+// Beam divergence: `dir` tilted by r = half_angle * sqrt(u1) (uniform over the cone's disc)
+// towards the azimuth phi = 2 pi u2 around it. Draws two uniforms.
+Eigen::Vector3d jittered_direction(const Eigen::Vector3d& dir, double half_angle_rad, Rng& rng) {
+  const double r = half_angle_rad * std::sqrt(rng.uniform());
+  const double phi = 2.0 * kPi * rng.uniform();
+  Eigen::Vector3d e1, e2;
+  orthonormal_basis(dir, e1, e2);
+  return (dir + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
 }
 
 }  // namespace
@@ -152,29 +191,28 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   const double half_div = 0.5 * options_.beam_divergence_rad;
   const PoseSampler poses(truth, mounting_, t_start_s, pattern_.period_s(), options_.pose_knot_spacing_s);
   std::vector<float> origin_w(3 * n), dir_w(3 * n);
-  double t_cached = std::numeric_limits<double>::quiet_NaN();
-  Eigen::Matrix3d R_w_s = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p_w_s = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d dir_cast_s = rays[i].dir_s;
-    if (half_div > 0.0) {
-      const double r = half_div * std::sqrt(rng.uniform());
-      const double phi = 2.0 * kPi * rng.uniform();
-      Eigen::Vector3d e1, e2;
-      orthonormal_basis(rays[i].dir_s, e1, e2);
-      dir_cast_s = (rays[i].dir_s + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
-    }
-    if (rays[i].t_offset_s != t_cached) {  // spinning: all beams of a column share one pose
-      const PoseRt pose = poses.at(rays[i].t_offset_s);
-      R_w_s = pose.R_w_s;
-      p_w_s = pose.p_w_s;
-      t_cached = rays[i].t_offset_s;
-    }
-    const Eigen::Vector3d d_w = R_w_s * dir_cast_s;
+  const auto store = [&](std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
     for (int k = 0; k < 3; ++k) {
-      origin_w[3 * i + k] = static_cast<float>(p_w_s[k]);
-      dir_w[3 * i + k] = static_cast<float>(d_w[k]);
+      origin_w[3 * i + k] = static_cast<float>(o[k]);
+      dir_w[3 * i + k] = static_cast<float>(d[k]);
     }
+  };
+  const auto cast_dir_s = [&](std::size_t i) {
+    return half_div > 0.0 ? jittered_direction(rays[i].dir_s, half_div, rng) : rays[i].dir_s;
+  };
+  for (std::size_t i = 0; i < n;) {
+    // rays fired at the same time share one pose (spinning: a column; Livox: a single ray)
+    const double t = rays[i].t_offset_s;
+    std::size_t end = i + 1;
+    while (end < n && rays[end].t_offset_s == t) ++end;
+    if (end == i + 1 && poses.interpolates()) {  // Livox: a pose per ray, kept in registers
+      Eigen::Vector3d o, d;
+      poses.cast_ray(t, cast_dir_s(i), o, d);
+      store(i++, o, d);
+      continue;
+    }
+    const PoseRt pose = poses.at(t);
+    for (; i < end; ++i) store(i, pose.p_w_s, rotate3(pose.R_w_s, cast_dir_s(i)));
   }
 
   // 3) cast in coherent packets

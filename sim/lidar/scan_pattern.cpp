@@ -59,6 +59,20 @@ struct Rotor {
   }
 };
 
+// (cos, sin) of the rotor angle plus head * 90 deg (mid360 heads sit 90 deg apart): exact sign
+// swaps, no table built per pulse.
+struct HeadAzimuth {
+  double c, s;
+};
+HeadAzimuth head_azimuth(const Rotor& rotor, int head) {
+  switch (head) {
+    case 0: return {rotor.c, rotor.s};
+    case 1: return {-rotor.s, rotor.c};
+    case 2: return {-rotor.c, -rotor.s};
+    default: return {rotor.s, -rotor.c};
+  }
+}
+
 // First index i with i / rate >= t (the first Livox point of a sweep starting at t).
 std::int64_t first_point_index(double t_s, double rate_hz) {
   return static_cast<std::int64_t>(std::ceil(t_s * rate_hz - 1e-9));
@@ -123,13 +137,15 @@ void ScanPattern::generate(double t_start_s, std::vector<ScanRay>& rays) const {
 }
 
 void ScanPattern::generate_spinning(std::vector<ScanRay>& rays) const {
-  rays.resize(static_cast<std::size_t>(columns_) * num_rings_);
+  // reserve + emplace_back rather than resize: resize would first construct every ray (an
+  // extra pass over ~1 MB per sweep) only to overwrite it. The fields are written in place: a
+  // whole ScanRay built on the stack and copied stalled on store-to-load forwarding.
+  rays.reserve(static_cast<std::size_t>(columns_) * num_rings_);
   const double dt_col = period_s() / columns_;
-  std::size_t i = 0;
   for (int c = 0; c < columns_; ++c) {
     const double t = c * dt_col;
-    for (int b = 0; b < num_rings_; ++b, ++i) {
-      ScanRay& r = rays[i];
+    for (int b = 0; b < num_rings_; ++b) {
+      ScanRay& r = rays.emplace_back();
       r.t_offset_s = t;
       r.dir_s = {cos_el_[b] * cos_az_[c], cos_el_[b] * sin_az_[c], sin_el_[b]};
       r.ring = beam_rings_[b];
@@ -147,15 +163,16 @@ void ScanPattern::generate_mid70(double t_start_s, std::vector<ScanRay>& rays) c
   // rotor angles theta_k = 2 pi f_k t, advanced pulse by pulse
   Rotor rot1(2.0 * kPi * phase(options_.risley_rate1_hz, t0), 2.0 * kPi * options_.risley_rate1_hz / rate);
   Rotor rot2(2.0 * kPi * phase(options_.risley_rate2_hz, t0), 2.0 * kPi * options_.risley_rate2_hz / rate);
-  rays.resize(static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0)));
-  for (std::size_t k = 0; k < rays.size(); ++k, rot1.advance(), rot2.advance()) {
+  const std::size_t n = static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0));
+  rays.reserve(n);
+  for (std::size_t k = 0; k < n; ++k, rot1.advance(), rot2.advance()) {
     const double t = static_cast<double>(i0 + static_cast<std::int64_t>(k)) / rate;
     // Risley first-order model: the deflection vectors of the two prisms add
     const double Dy = d1 * rot1.c + d2 * rot2.c;
     const double Dz = d1 * rot1.s + d2 * rot2.s;
     const double alpha = std::sqrt(Dy * Dy + Dz * Dz);
     const double s = alpha > 1e-12 ? std::sin(alpha) / alpha : 1.0;
-    ScanRay& r = rays[k];
+    ScanRay& r = rays.emplace_back();
     r.t_offset_s = std::max(0.0, t - t_start_s);
     r.dir_s = {std::cos(alpha), s * Dy, s * Dz};
     r.ring = 0;
@@ -173,19 +190,18 @@ void ScanPattern::generate_mid360(double t_start_s, std::vector<ScanRay>& rays) 
   const double t0 = static_cast<double>(i0) / rate;
   Rotor rotor(2.0 * kPi * phase(kMid360RotorHz, t0), 2.0 * kPi * kMid360RotorHz / rate);
   const double zig0 = phase(f_zig, t0), zig_step = f_zig / rate;
-  rays.resize(static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0)));
-  for (std::size_t k = 0; k < rays.size(); ++k, rotor.advance()) {
-    const std::int64_t i = i0 + static_cast<std::int64_t>(k);
-    const double t = static_cast<double>(i) / rate;
-    const int head = static_cast<int>(i % kMid360Heads);
-    // heads sit 90 deg apart on the rotor: rotate (cos, sin) by head * 90 deg
-    const double c_rot[4] = {rotor.c, -rotor.s, -rotor.c, rotor.s};
-    const double s_rot[4] = {rotor.s, rotor.c, -rotor.s, -rotor.c};
+  const std::size_t n = static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0));
+  rays.reserve(n);
+  // the head fires in turn: a counter instead of a 64-bit modulo per pulse
+  int head = static_cast<int>(i0 % kMid360Heads);
+  for (std::size_t k = 0; k < n; ++k, rotor.advance(), head = (head + 1) % kMid360Heads) {
+    const double t = static_cast<double>(i0 + static_cast<std::int64_t>(k)) / rate;
     const double z = z_mid + z_half * triangle(zig0 + static_cast<double>(k) * zig_step + head * kGoldenFraction);
     const double c = std::sqrt(std::max(0.0, 1.0 - z * z));
-    ScanRay& r = rays[k];
+    const HeadAzimuth az = head_azimuth(rotor, head);
+    ScanRay& r = rays.emplace_back();
     r.t_offset_s = std::max(0.0, t - t_start_s);
-    r.dir_s = {c * c_rot[head], c * s_rot[head], z};
+    r.dir_s = {c * az.c, c * az.s, z};
     r.ring = static_cast<std::uint16_t>(head);
   }
 }
