@@ -99,13 +99,66 @@ void orthonormal_basis(const Eigen::Vector3d& d, Eigen::Vector3d& e1, Eigen::Vec
 }
 
 // Beam divergence: `dir` tilted by r = half_angle * sqrt(u1) (uniform over the cone's disc)
-// towards the azimuth phi = 2 pi u2 around it. Draws two uniforms.
-Eigen::Vector3d jittered_direction(const Eigen::Vector3d& dir, double half_angle_rad, Rng& rng) {
-  const double r = half_angle_rad * std::sqrt(rng.uniform());
-  const double phi = 2.0 * kPi * rng.uniform();
+// towards the azimuth phi = 2 pi u2 around it.
+Eigen::Vector3d jittered_direction(const Eigen::Vector3d& dir, double half_angle_rad, double u1, double u2) {
+  const double r = half_angle_rad * std::sqrt(u1);
+  const double phi = 2.0 * kPi * u2;
   Eigen::Vector3d e1, e2;
   orthonormal_basis(dir, e1, e2);
   return (dir + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
+}
+
+// Rays per block of the sweep pipeline (pattern -> cast directions -> Embree -> measurement):
+// a whole number of packet blocks (16 * stride rays, so the packets are the same as for the
+// whole sweep at once) of about 2 k rays. Their buffers (~130 kB) stay in the L2 cache between
+// the stages; the whole Mid-360 sweep at once is ~2 MB, streamed through memory stage by stage.
+std::size_t pipeline_block_rays(int stride) {
+  const std::size_t packet_block = 16u * static_cast<std::size_t>(stride);
+  return packet_block * std::max<std::size_t>(1, 2048 / packet_block);
+}
+
+// Cast origin and direction in w (float, xyz interleaved) of rays[0, m): the sensor pose at
+// each ray's own time; jitter_u (2 uniforms per ray) tilts the beam when not null.
+void cast_directions(const PoseSampler& poses, const ScanRay* rays, std::size_t m, const double* jitter_u,
+                     double half_div, float* origin_w, float* dir_w) {
+  const auto store = [&](std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+    for (int k = 0; k < 3; ++k) {
+      origin_w[3 * i + k] = static_cast<float>(o[k]);
+      dir_w[3 * i + k] = static_cast<float>(d[k]);
+    }
+  };
+  const auto cast_dir_s = [&](std::size_t i) {
+    return jitter_u ? jittered_direction(rays[i].dir_s, half_div, jitter_u[2 * i], jitter_u[2 * i + 1]) : rays[i].dir_s;
+  };
+  for (std::size_t i = 0; i < m;) {
+    // rays fired at the same time share one pose (spinning: a column; Livox: a single ray)
+    const double t = rays[i].t_offset_s;
+    std::size_t end = i + 1;
+    while (end < m && rays[end].t_offset_s == t) ++end;
+    if (end == i + 1 && poses.interpolates()) {  // Livox: a pose per ray, kept in registers
+      Eigen::Vector3d o, d;
+      poses.cast_ray(t, cast_dir_s(i), o, d);
+      store(i++, o, d);
+      continue;
+    }
+    const PoseRt pose = poses.at(t);
+    for (; i < end; ++i) store(i, pose.p_w_s, rotate3(pose.R_w_s, cast_dir_s(i)));
+  }
+}
+
+// The reported point: measured range r along the nominal (encoder) direction, in the sensor
+// frame at the ray's own time.
+LidarPoint make_point(const ScanRay& ray, double r, float cos_incidence) {
+  const Eigen::Vector3d p_s = r * ray.dir_s;
+  LidarPoint pt;
+  pt.x_m = static_cast<float>(p_s.x());
+  pt.y_m = static_cast<float>(p_s.y());
+  pt.z_m = static_cast<float>(p_s.z());
+  pt.t_offset_s = static_cast<float>(ray.t_offset_s);
+  pt.range_m = static_cast<float>(r);
+  pt.intensity = std::min(1.0f, cos_incidence);
+  pt.ring = ray.ring;
+  return pt;
 }
 
 }  // namespace
@@ -124,12 +177,11 @@ SensorPoseW sensor_pose_w(const TruthSample& truth_b, const Mounting& mounting) 
 LidarSimulator::LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting)
     : scene_(scene), options_(options), mounting_(mounting), pattern_(options) {}
 
-void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
-                       int stride, float tfar, int num_threads, std::vector<float>& t_hit,
-                       std::vector<float>& cos_incidence) {
-  const std::size_t n = origin_w.size() / 3;
-  t_hit.assign(n, std::numeric_limits<float>::infinity());
-  cos_incidence.assign(n, 0.0f);
+void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
+                       float tfar, int num_threads, float* t_hit, float* cos_incidence) {
+  std::fill(t_hit, t_hit + n, std::numeric_limits<float>::infinity());
+  std::fill(cos_incidence, cos_incidence + n, 0.0f);
+  if (n == 0) return;
   const std::size_t block = 16u * static_cast<std::size_t>(stride);
   const std::size_t n_blocks = (n + block - 1) / block;
   const long n_packets = static_cast<long>(n_blocks * static_cast<std::size_t>(stride));
@@ -174,6 +226,15 @@ void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origi
   }
 }
 
+void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
+                       int stride, float tfar, int num_threads, std::vector<float>& t_hit,
+                       std::vector<float>& cos_incidence) {
+  const std::size_t n = origin_w.size() / 3;
+  t_hit.resize(n);
+  cos_incidence.resize(n);
+  cast_rays_packets(scene, origin_w.data(), dir_w.data(), n, stride, tfar, num_threads, t_hit.data(), cos_incidence.data());
+}
+
 LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, std::uint64_t run_seed,
                                std::uint64_t scan_index) const {
   if (truth.empty()) throw std::invalid_argument("LidarSimulator::scan: empty truth");
@@ -181,71 +242,59 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   out.t_start_s = t_start_s;
   out.t_end_s = t_start_s + pattern_.period_s();
 
-  std::vector<ScanRay> rays;
-  pattern_.generate(t_start_s, rays);
-  const std::size_t n = rays.size();
+  ScanPattern::Sweep sweep = pattern_.sweep(t_start_s);
+  const std::size_t n = sweep.size();
   Rng rng(run_seed, RandomStream::Lidar, scan_index);
 
-  // 1) each ray's cast direction (beam-divergence jitter drawn in ray order), from the sensor
-  //    pose at its own time, in w (one pass: no per-ray direction buffer)
+  // The stream: first the beam-divergence draws (two per ray, in ray order), then the
+  // measurement draws (two per ray, in ray order). The divergence draws are taken up front so
+  // that the rest runs block by block.
   const double half_div = 0.5 * options_.beam_divergence_rad;
+  std::vector<double> jitter_u(half_div > 0.0 ? 2 * n : 0);
+  for (double& u : jitter_u) u = rng.uniform();
+  // The measurement stream continues in a local copy whose address never escapes, so the
+  // generator state can stay in registers; `rng` itself went through calls (constructor),
+  // which kept the state in memory and put a store and a reload on every draw's dependency chain.
+  Rng noise_rng = rng;
+
   const PoseSampler poses(truth, mounting_, t_start_s, pattern_.period_s(), options_.pose_knot_spacing_s);
-  std::vector<float> origin_w(3 * n), dir_w(3 * n);
-  const auto store = [&](std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-    for (int k = 0; k < 3; ++k) {
-      origin_w[3 * i + k] = static_cast<float>(o[k]);
-      dir_w[3 * i + k] = static_cast<float>(d[k]);
-    }
-  };
-  const auto cast_dir_s = [&](std::size_t i) {
-    return half_div > 0.0 ? jittered_direction(rays[i].dir_s, half_div, rng) : rays[i].dir_s;
-  };
-  for (std::size_t i = 0; i < n;) {
-    // rays fired at the same time share one pose (spinning: a column; Livox: a single ray)
-    const double t = rays[i].t_offset_s;
-    std::size_t end = i + 1;
-    while (end < n && rays[end].t_offset_s == t) ++end;
-    if (end == i + 1 && poses.interpolates()) {  // Livox: a pose per ray, kept in registers
-      Eigen::Vector3d o, d;
-      poses.cast_ray(t, cast_dir_s(i), o, d);
-      store(i++, o, d);
-      continue;
-    }
-    const PoseRt pose = poses.at(t);
-    for (; i < end; ++i) store(i, pose.p_w_s, rotate3(pose.R_w_s, cast_dir_s(i)));
-  }
-
-  // 3) cast in coherent packets
-  std::vector<float> t_hit, cos_inc;
-  cast_rays_packets(scene_, origin_w, dir_w, pattern_.packet_stride(),
-                    static_cast<float>(options_.effective_max_range_m()), options_.num_threads, t_hit, cos_inc);
-
-  // 4) measurement model, sequential in ray order (two draws per ray, hit or not)
+  const int stride = pattern_.packet_stride();
+  const float tfar = static_cast<float>(options_.effective_max_range_m());
   const double cos_cutoff = std::cos(options_.grazing_cutoff_deg * kDegToRad);
+  const bool grazing_cutoff_on = options_.grazing_cutoff_deg < 90.0;
+  const double min_range = options_.min_range_m, dropout = options_.dropout_probability;
+  const double sigma = options_.range_sigma_m;
+  const std::size_t block = pipeline_block_rays(stride);
+  std::vector<ScanRay> rays;
+  std::vector<float> origin_w(3 * block), dir_w(3 * block), t_hit(block), cos_inc(block);
   out.points.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u_drop = rng.uniform();
-    if (!std::isfinite(t_hit[i])) {  // a miss still consumes its range-noise draw
-      rng.skip_normal();
-      continue;
+  for (std::size_t b0 = 0; b0 < n; b0 += block) {
+    // 0) the block's rays from the scan pattern
+    sweep.next(block, rays);
+    const std::size_t m = rays.size();
+    const ScanRay* rb = rays.data();
+    // 1) each ray's cast direction from the sensor pose at its own time, in w
+    cast_directions(poses, rb, m, jitter_u.empty() ? nullptr : jitter_u.data() + 2 * b0, half_div, origin_w.data(),
+                    dir_w.data());
+    // 2) cast in coherent packets
+    cast_rays_packets(scene_, origin_w.data(), dir_w.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
+                      cos_inc.data());
+    // 3) measurement model, sequential in ray order (two draws per ray, hit or not)
+    for (std::size_t i = 0; i < m; ++i) {
+      const double u_drop = noise_rng.uniform();
+      if (!std::isfinite(t_hit[i])) {  // a miss still consumes its range-noise draw
+        noise_rng.skip_normal();
+        continue;
+      }
+      const double noise = noise_rng.normal();
+      const double r_true = t_hit[i];
+      if (r_true < min_range) continue;
+      if (grazing_cutoff_on && cos_inc[i] < cos_cutoff) continue;
+      if (u_drop < dropout) continue;
+      const double r = r_true + sigma * noise;
+      if (r <= 0.0) continue;
+      out.points.push_back(make_point(rb[i], r, cos_inc[i]));
     }
-    const double noise = rng.normal();
-    const double r_true = t_hit[i];
-    if (r_true < options_.min_range_m) continue;
-    if (options_.grazing_cutoff_deg < 90.0 && cos_inc[i] < cos_cutoff) continue;
-    if (u_drop < options_.dropout_probability) continue;
-    const double r = r_true + options_.range_sigma_m * noise;
-    if (r <= 0.0) continue;
-    const Eigen::Vector3d p_s = r * rays[i].dir_s;
-    LidarPoint pt;
-    pt.x_m = static_cast<float>(p_s.x());
-    pt.y_m = static_cast<float>(p_s.y());
-    pt.z_m = static_cast<float>(p_s.z());
-    pt.t_offset_s = static_cast<float>(rays[i].t_offset_s);
-    pt.range_m = static_cast<float>(r);
-    pt.intensity = std::min(1.0f, cos_inc[i]);
-    pt.ring = rays[i].ring;
-    out.points.push_back(pt);
   }
   return out;
 }

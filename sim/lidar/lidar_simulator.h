@@ -15,7 +15,9 @@
 //  - range noise N(0, sigma); intensity = |cos(incidence)| (Lambertian-like, 0..1).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "core/lidar_scan.h"
 #include "core/mounting.h"
@@ -61,5 +63,8 @@ class LidarSimulator {
 void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
                        int stride, float tfar, int num_threads, std::vector<float>& t_hit,
                        std::vector<float>& cos_incidence);
+// The same on n rays in caller-owned buffers (origin_w, dir_w: 3 n floats; t_hit, cos_incidence: n).
+void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
+                       float tfar, int num_threads, float* t_hit, float* cos_incidence);
 
 }  // namespace winta::sim

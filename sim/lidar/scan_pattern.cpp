@@ -46,18 +46,16 @@ std::vector<double> spinning_elevations_deg(const LidarOptions& o) {
   return el;
 }
 
-// cos/sin of an angle advancing by a fixed step per pulse, by complex multiplication: exact
-// start values per sweep, so the drift stays ~1e-12 over a sweep and never accumulates.
-struct Rotor {
-  double c, s, dc, ds;
-  Rotor(double angle0_rad, double step_rad)
-      : c(std::cos(angle0_rad)), s(std::sin(angle0_rad)), dc(std::cos(step_rad)), ds(std::sin(step_rad)) {}
-  void advance() {
-    const double c1 = c * dc - s * ds;
-    s = s * dc + c * ds;
-    c = c1;
-  }
-};
+using Rotor = ScanPattern::Sweep::Rotor;
+
+Rotor make_rotor(double angle0_rad, double step_rad) {
+  Rotor r;
+  r.c = std::cos(angle0_rad);
+  r.s = std::sin(angle0_rad);
+  r.dc = std::cos(step_rad);
+  r.ds = std::sin(step_rad);
+  return r;
+}
 
 // (cos, sin) of the rotor angle plus head * 90 deg (mid360 heads sit 90 deg apart): exact sign
 // swaps, no table built per pulse.
@@ -126,84 +124,115 @@ double ScanPattern::mid70_half_fov_rad() const {
 }
 
 void ScanPattern::generate(double t_start_s, std::vector<ScanRay>& rays) const {
-  rays.clear();
-  if (spinning_) {
-    generate_spinning(rays);
-  } else if (options_.model == LidarModel::Mid70) {
-    generate_mid70(t_start_s, rays);
-  } else {
-    generate_mid360(t_start_s, rays);
-  }
+  Sweep s = sweep(t_start_s);
+  s.next(s.size(), rays);
 }
 
-void ScanPattern::generate_spinning(std::vector<ScanRay>& rays) const {
-  // reserve + emplace_back rather than resize: resize would first construct every ray (an
-  // extra pass over ~1 MB per sweep) only to overwrite it. The fields are written in place: a
-  // whole ScanRay built on the stack and copied stalled on store-to-load forwarding.
-  rays.reserve(static_cast<std::size_t>(columns_) * num_rings_);
-  const double dt_col = period_s() / columns_;
-  for (int c = 0; c < columns_; ++c) {
-    const double t = c * dt_col;
-    for (int b = 0; b < num_rings_; ++b) {
-      ScanRay& r = rays.emplace_back();
-      r.t_offset_s = t;
-      r.dir_s = {cos_el_[b] * cos_az_[c], cos_el_[b] * sin_az_[c], sin_el_[b]};
-      r.ring = beam_rings_[b];
+ScanPattern::Sweep ScanPattern::sweep(double t_start_s) const {
+  Sweep s;
+  s.pattern_ = this;
+  s.t_start_ = t_start_s;
+  if (spinning_) {
+    s.n_ = static_cast<std::size_t>(columns_) * num_rings_;
+    return s;
+  }
+  const double rate = options_.effective_point_rate_hz();
+  s.i0_ = first_point_index(t_start_s, rate);
+  const std::int64_t i1 = first_point_index(t_start_s + period_s(), rate);
+  s.n_ = static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - s.i0_));
+  const double t0 = static_cast<double>(s.i0_) / rate;
+  if (options_.model == LidarModel::Mid70) {
+    // rotor angles theta_k = 2 pi f_k t, advanced pulse by pulse
+    s.rot1_ = make_rotor(2.0 * kPi * phase(options_.risley_rate1_hz, t0), 2.0 * kPi * options_.risley_rate1_hz / rate);
+    s.rot2_ = make_rotor(2.0 * kPi * phase(options_.risley_rate2_hz, t0), 2.0 * kPi * options_.risley_rate2_hz / rate);
+  } else {
+    const double f_zig = kMid360RotorHz * kMid360ZigZagsPerRev;
+    s.rot1_ = make_rotor(2.0 * kPi * phase(kMid360RotorHz, t0), 2.0 * kPi * kMid360RotorHz / rate);
+    s.zig0_ = phase(f_zig, t0);
+    s.zig_step_ = f_zig / rate;
+    s.head_ = static_cast<int>(s.i0_ % kMid360Heads);
+  }
+  return s;
+}
+
+void ScanPattern::Sweep::next(std::size_t max_rays, std::vector<ScanRay>& rays) {
+  // reserve + emplace_back rather than resize: resize would first construct every ray only to
+  // overwrite it. The fields are written in place: a whole ScanRay built on the stack and
+  // copied stalled on store-to-load forwarding.
+  rays.clear();
+  const std::size_t m = std::min(max_rays, remaining());
+  rays.reserve(m);
+  if (pattern_->spinning_) {
+    next_spinning(m, rays);
+  } else if (pattern_->options_.model == LidarModel::Mid70) {
+    next_mid70(m, rays);
+  } else {
+    next_mid360(m, rays);
+  }
+  k_ += m;
+}
+
+void ScanPattern::Sweep::next_spinning(std::size_t m, std::vector<ScanRay>& rays) {
+  const ScanPattern& p = *pattern_;
+  const double dt_col = p.period_s() / p.columns_;
+  int column = column_, beam = beam_;
+  for (std::size_t j = 0; j < m; ++j) {
+    ScanRay& r = rays.emplace_back();
+    r.t_offset_s = column * dt_col;
+    r.dir_s = {p.cos_el_[beam] * p.cos_az_[column], p.cos_el_[beam] * p.sin_az_[column], p.sin_el_[beam]};
+    r.ring = p.beam_rings_[beam];
+    if (++beam == p.num_rings_) {
+      beam = 0;
+      ++column;
     }
   }
+  column_ = column;
+  beam_ = beam;
 }
 
-void ScanPattern::generate_mid70(double t_start_s, std::vector<ScanRay>& rays) const {
-  const double rate = options_.effective_point_rate_hz();
-  const std::int64_t i0 = first_point_index(t_start_s, rate);
-  const std::int64_t i1 = first_point_index(t_start_s + period_s(), rate);
-  const double d1 = options_.risley_deflection1_deg * kDegToRad;
-  const double d2 = options_.risley_deflection2_deg * kDegToRad;
-  const double t0 = static_cast<double>(i0) / rate;
-  // rotor angles theta_k = 2 pi f_k t, advanced pulse by pulse
-  Rotor rot1(2.0 * kPi * phase(options_.risley_rate1_hz, t0), 2.0 * kPi * options_.risley_rate1_hz / rate);
-  Rotor rot2(2.0 * kPi * phase(options_.risley_rate2_hz, t0), 2.0 * kPi * options_.risley_rate2_hz / rate);
-  const std::size_t n = static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0));
-  rays.reserve(n);
-  for (std::size_t k = 0; k < n; ++k, rot1.advance(), rot2.advance()) {
-    const double t = static_cast<double>(i0 + static_cast<std::int64_t>(k)) / rate;
+void ScanPattern::Sweep::next_mid70(std::size_t m, std::vector<ScanRay>& rays) {
+  const LidarOptions& o = pattern_->options_;
+  const double rate = o.effective_point_rate_hz();
+  const double d1 = o.risley_deflection1_deg * kDegToRad;
+  const double d2 = o.risley_deflection2_deg * kDegToRad;
+  Rotor rot1 = rot1_, rot2 = rot2_;  // locals: kept in registers across emplace_back
+  for (std::size_t k = k_; k < k_ + m; ++k, rot1.advance(), rot2.advance()) {
+    const double t = static_cast<double>(i0_ + static_cast<std::int64_t>(k)) / rate;
     // Risley first-order model: the deflection vectors of the two prisms add
     const double Dy = d1 * rot1.c + d2 * rot2.c;
     const double Dz = d1 * rot1.s + d2 * rot2.s;
     const double alpha = std::sqrt(Dy * Dy + Dz * Dz);
     const double s = alpha > 1e-12 ? std::sin(alpha) / alpha : 1.0;
     ScanRay& r = rays.emplace_back();
-    r.t_offset_s = std::max(0.0, t - t_start_s);
+    r.t_offset_s = std::max(0.0, t - t_start_);
     r.dir_s = {std::cos(alpha), s * Dy, s * Dz};
     r.ring = 0;
   }
+  rot1_ = rot1;
+  rot2_ = rot2;
 }
 
-void ScanPattern::generate_mid360(double t_start_s, std::vector<ScanRay>& rays) const {
-  const double rate = options_.effective_point_rate_hz();
-  const std::int64_t i0 = first_point_index(t_start_s, rate);
-  const std::int64_t i1 = first_point_index(t_start_s + period_s(), rate);
+void ScanPattern::Sweep::next_mid360(std::size_t m, std::vector<ScanRay>& rays) {
+  const double rate = pattern_->options_.effective_point_rate_hz();
   const double z_lo = std::sin(kMid360MinElevationDeg * kDegToRad);
   const double z_hi = std::sin(kMid360MaxElevationDeg * kDegToRad);
   const double z_mid = 0.5 * (z_hi + z_lo), z_half = 0.5 * (z_hi - z_lo);
-  const double f_zig = kMid360RotorHz * kMid360ZigZagsPerRev;
-  const double t0 = static_cast<double>(i0) / rate;
-  Rotor rotor(2.0 * kPi * phase(kMid360RotorHz, t0), 2.0 * kPi * kMid360RotorHz / rate);
-  const double zig0 = phase(f_zig, t0), zig_step = f_zig / rate;
-  const std::size_t n = static_cast<std::size_t>(std::max<std::int64_t>(0, i1 - i0));
-  rays.reserve(n);
-  // the head fires in turn: a counter instead of a 64-bit modulo per pulse
-  int head = static_cast<int>(i0 % kMid360Heads);
-  for (std::size_t k = 0; k < n; ++k, rotor.advance(), head = (head + 1) % kMid360Heads) {
-    const double t = static_cast<double>(i0 + static_cast<std::int64_t>(k)) / rate;
-    const double z = z_mid + z_half * triangle(zig0 + static_cast<double>(k) * zig_step + head * kGoldenFraction);
+  // the heads fire in turn: a counter instead of a 64-bit modulo per pulse. Rotor and head
+  // are locals so that they stay in registers across emplace_back.
+  Rotor rotor = rot1_;
+  int head = head_;
+  for (std::size_t k = k_; k < k_ + m; ++k, rotor.advance(), head = (head + 1) % kMid360Heads) {
+    const double t = static_cast<double>(i0_ + static_cast<std::int64_t>(k)) / rate;
+    const double z = z_mid + z_half * triangle(zig0_ + static_cast<double>(k) * zig_step_ + head * kGoldenFraction);
     const double c = std::sqrt(std::max(0.0, 1.0 - z * z));
     const HeadAzimuth az = head_azimuth(rotor, head);
     ScanRay& r = rays.emplace_back();
-    r.t_offset_s = std::max(0.0, t - t_start_s);
+    r.t_offset_s = std::max(0.0, t - t_start_);
     r.dir_s = {c * az.c, c * az.s, z};
     r.ring = static_cast<std::uint16_t>(head);
   }
+  rot1_ = rotor;
+  head_ = head;
 }
 
 }  // namespace winta::sim

@@ -72,11 +72,45 @@ class ScanPattern {
   // Rays of the sweep that starts at absolute sensor time t_start_s, in firing (time) order.
   void generate(double t_start_s, std::vector<ScanRay>& rays) const;
 
- private:
-  void generate_spinning(std::vector<ScanRay>& rays) const;
-  void generate_mid70(double t_start_s, std::vector<ScanRay>& rays) const;
-  void generate_mid360(double t_start_s, std::vector<ScanRay>& rays) const;
+  // The same rays streamed a block at a time, bit for bit as generate() gives them (which is
+  // one block of everything): the simulator's pipeline then keeps its working set in cache.
+  class Sweep {
+   public:
+    std::size_t size() const { return n_; }
+    std::size_t remaining() const { return n_ - k_; }
+    // The next min(max_rays, remaining()) rays into `rays` (cleared first).
+    void next(std::size_t max_rays, std::vector<ScanRay>& rays);
 
+    // cos/sin of an angle advancing by a fixed step per pulse, by complex multiplication: exact
+    // start values per sweep, so the drift stays ~1e-12 over a sweep and never accumulates.
+    struct Rotor {
+      double c = 1.0, s = 0.0, dc = 1.0, ds = 0.0;
+      void advance() {
+        const double c1 = c * dc - s * ds;
+        s = s * dc + c * ds;
+        c = c1;
+      }
+    };
+
+   private:
+    friend class ScanPattern;
+    void next_spinning(std::size_t m, std::vector<ScanRay>& rays);
+    void next_mid70(std::size_t m, std::vector<ScanRay>& rays);
+    void next_mid360(std::size_t m, std::vector<ScanRay>& rays);
+
+    const ScanPattern* pattern_ = nullptr;
+    double t_start_ = 0.0;
+    std::size_t n_ = 0, k_ = 0;  // rays in the sweep, rays handed out
+    int column_ = 0, beam_ = 0;  // spinning: of the next ray
+    std::int64_t i0_ = 0;        // Livox: life index of the sweep's first pulse
+    Rotor rot1_, rot2_;          // mid70: the two prisms; mid360: rot1_ carries the heads
+    int head_ = 0;               // mid360: head of the next pulse
+    double zig0_ = 0.0, zig_step_ = 0.0;  // mid360: zig-zag phase at the first pulse, per pulse
+  };
+  // The sweep starting at t_start_s (refers to this pattern: valid while the pattern lives).
+  Sweep sweep(double t_start_s) const;
+
+ private:
   LidarOptions options_;
   bool spinning_ = true;
   int num_rings_ = 1;

@@ -188,5 +188,43 @@ TEST(LidarOptions, ValidateNamesBadFields) {
   EXPECT_DOUBLE_EQ(with_model(LidarModel::Mid70).effective_max_range_m(), 260.0);
 }
 
+TEST(ScanPattern, SweepInBlocksIsBitIdenticalToGenerate) {
+  // the simulator streams a sweep block by block; the rays must not depend on the block size
+  LidarOptions custom = with_model(LidarModel::Custom);
+  custom.custom_elevations_deg = {3.0, -1.0, 7.5};
+  custom.custom_azimuth_step_deg = 0.5;
+  for (const LidarOptions& o : {with_model(LidarModel::Vlp16), with_model(LidarModel::Os1_64), custom,
+                                with_model(LidarModel::Mid70), with_model(LidarModel::Mid360)}) {
+    const ScanPattern p(o);
+    for (double t_start : {0.0, 0.1, 1234.5678}) {
+      std::vector<ScanRay> whole;
+      p.generate(t_start, whole);
+      for (std::size_t block : {std::size_t{1}, std::size_t{7}, std::size_t{2048}, whole.size() + 5}) {
+        ScanPattern::Sweep sweep = p.sweep(t_start);
+        ASSERT_EQ(sweep.size(), whole.size());
+        std::vector<ScanRay> part;
+        std::size_t i = 0;
+        while (sweep.remaining() > 0) {
+          sweep.next(block, part);
+          ASSERT_EQ(part.size(), std::min(block, whole.size() - i));
+          for (const ScanRay& r : part) {
+            ASSERT_LT(i, whole.size());
+            const ScanRay& w = whole[i++];
+            // exact equality: the same operations in the same order
+            ASSERT_EQ(r.t_offset_s, w.t_offset_s);
+            ASSERT_EQ(r.dir_s.x(), w.dir_s.x());
+            ASSERT_EQ(r.dir_s.y(), w.dir_s.y());
+            ASSERT_EQ(r.dir_s.z(), w.dir_s.z());
+            ASSERT_EQ(r.ring, w.ring);
+          }
+        }
+        EXPECT_EQ(i, whole.size());
+        sweep.next(block, part);  // exhausted: nothing more
+        EXPECT_TRUE(part.empty());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace winta::sim
