@@ -7,6 +7,7 @@
 
 #include "core/random.h"
 #include "core/rotation.h"
+#include "sim/lidar/rotate3.h"
 
 namespace winta::sim {
 namespace {
@@ -24,8 +25,8 @@ Eigen::Matrix3d C_enu_ned() {
 // (3e-4 rad at 1.5 rad/s and 0.2 ms), so the matrix lerp leaves the rotation orthonormal to
 // O(delta^2 / 8) ~ 1e-8: far below float ray precision, and it saves a slerp per Livox ray.
 struct PoseRt {
-  Eigen::Vector3d p_w_s;
-  Eigen::Matrix3d R_w_s;
+  Eigen::Vector3d p_w_s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_w_s = Eigen::Matrix3d::Zero();
 };
 
 class PoseSampler {
@@ -35,21 +36,49 @@ class PoseSampler {
     if (spacing_ > 0.0) {
       const int n = static_cast<int>(std::ceil(span_s / spacing_)) + 2;
       knots_.reserve(n);
-      for (int k = 0; k < n; ++k) knots_.push_back(exact(t_start_ + k * spacing_));
+      for (int k = 0; k < n; ++k) knots_.push_back({exact(t_start_ + k * spacing_), PoseRt{}});
+      // the differences to the next knot once per knot, not once per ray (same bits: b - a is
+      // what the lerp computed every time)
+      for (int k = 0; k + 1 < n; ++k) {
+        knots_[k].delta.p_w_s = knots_[k + 1].pose.p_w_s - knots_[k].pose.p_w_s;
+        knots_[k].delta.R_w_s = knots_[k + 1].pose.R_w_s - knots_[k].pose.R_w_s;
+      }
     }
   }
 
+  // Linear between knots (false: exact truth at every time, spacing_s == 0).
+  bool interpolates() const { return spacing_ > 0.0; }
+
   PoseRt at(double t_offset_s) const {
-    if (spacing_ <= 0.0) return exact(t_start_ + t_offset_s);
-    const double u = std::max(0.0, t_offset_s) / spacing_;
-    const std::size_t k = std::min(static_cast<std::size_t>(u), knots_.size() - 2);
-    const double f = u - static_cast<double>(k);
-    const PoseRt& a = knots_[k];
-    const PoseRt& b = knots_[k + 1];
-    return {a.p_w_s + f * (b.p_w_s - a.p_w_s), a.R_w_s + f * (b.R_w_s - a.R_w_s)};
+    if (!interpolates()) return exact(t_start_ + t_offset_s);
+    const Lerp l = locate(t_offset_s);
+    return {l.knot->pose.p_w_s + l.f * l.knot->delta.p_w_s, l.knot->pose.R_w_s + l.f * l.knot->delta.R_w_s};
+  }
+
+  // The ray from the pose at t_offset_s (interpolates() only), the matrix never formed in memory:
+  // the same numbers as at() followed by R * dir_s.
+  void cast_ray(double t_offset_s, const Eigen::Vector3d& dir_s, Eigen::Vector3d& origin_w, Eigen::Vector3d& dir_w) const {
+    const Lerp l = locate(t_offset_s);
+    origin_w = l.knot->pose.p_w_s + l.f * l.knot->delta.p_w_s;
+    dir_w = rotate3_lerped(l.knot->pose.R_w_s, l.knot->delta.R_w_s, l.f, dir_s);
   }
 
  private:
+  struct Knot {
+    PoseRt pose;
+    PoseRt delta;  // next knot's pose minus this one (zero at the last knot)
+  };
+  struct Lerp {
+    const Knot* knot;
+    double f;  // fraction of the way to the next knot
+  };
+
+  Lerp locate(double t_offset_s) const {
+    const double u = std::max(0.0, t_offset_s) / spacing_;
+    const std::size_t k = std::min(static_cast<std::size_t>(u), knots_.size() - 2);
+    return {&knots_[k], u - static_cast<double>(k)};
+  }
+
   PoseRt exact(double t_s) const {
     const SensorPoseW pose = sensor_pose_w(truth_.interpolate(t_s), mounting_);
     return {pose.p_w_s, pose.q_w_s.toRotationMatrix()};
@@ -59,7 +88,7 @@ class PoseSampler {
   const Mounting& mounting_;
   double t_start_;
   double spacing_;
-  std::vector<PoseRt> knots_;
+  std::vector<Knot> knots_;
 };
 
 // Unit vectors e1, e2 completing d to an orthonormal basis.
@@ -67,6 +96,69 @@ void orthonormal_basis(const Eigen::Vector3d& d, Eigen::Vector3d& e1, Eigen::Vec
   const Eigen::Vector3d a = std::abs(d.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   e1 = d.cross(a).normalized();
   e2 = d.cross(e1);
+}
+
+// Beam divergence: `dir` tilted by r = half_angle * sqrt(u1) (uniform over the cone's disc)
+// towards the azimuth phi = 2 pi u2 around it.
+Eigen::Vector3d jittered_direction(const Eigen::Vector3d& dir, double half_angle_rad, double u1, double u2) {
+  const double r = half_angle_rad * std::sqrt(u1);
+  const double phi = 2.0 * kPi * u2;
+  Eigen::Vector3d e1, e2;
+  orthonormal_basis(dir, e1, e2);
+  return (dir + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
+}
+
+// Rays per block of the sweep pipeline (pattern -> cast directions -> Embree -> measurement):
+// a whole number of packet blocks (16 * stride rays, so the packets are the same as for the
+// whole sweep at once) of about 2 k rays. Their buffers (~130 kB) stay in the L2 cache between
+// the stages; the whole Mid-360 sweep at once is ~2 MB, streamed through memory stage by stage.
+std::size_t pipeline_block_rays(int stride) {
+  const std::size_t packet_block = 16u * static_cast<std::size_t>(stride);
+  return packet_block * std::max<std::size_t>(1, 2048 / packet_block);
+}
+
+// Cast origin and direction in w (float, xyz interleaved) of rays[0, m): the sensor pose at
+// each ray's own time; jitter_u (2 uniforms per ray) tilts the beam when not null.
+void cast_directions(const PoseSampler& poses, const ScanRay* rays, std::size_t m, const double* jitter_u,
+                     double half_div, float* origin_w, float* dir_w) {
+  const auto store = [&](std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+    for (int k = 0; k < 3; ++k) {
+      origin_w[3 * i + k] = static_cast<float>(o[k]);
+      dir_w[3 * i + k] = static_cast<float>(d[k]);
+    }
+  };
+  const auto cast_dir_s = [&](std::size_t i) {
+    return jitter_u ? jittered_direction(rays[i].dir_s, half_div, jitter_u[2 * i], jitter_u[2 * i + 1]) : rays[i].dir_s;
+  };
+  for (std::size_t i = 0; i < m;) {
+    // rays fired at the same time share one pose (spinning: a column; Livox: a single ray)
+    const double t = rays[i].t_offset_s;
+    std::size_t end = i + 1;
+    while (end < m && rays[end].t_offset_s == t) ++end;
+    if (end == i + 1 && poses.interpolates()) {  // Livox: a pose per ray, kept in registers
+      Eigen::Vector3d o, d;
+      poses.cast_ray(t, cast_dir_s(i), o, d);
+      store(i++, o, d);
+      continue;
+    }
+    const PoseRt pose = poses.at(t);
+    for (; i < end; ++i) store(i, pose.p_w_s, rotate3(pose.R_w_s, cast_dir_s(i)));
+  }
+}
+
+// The reported point: measured range r along the nominal (encoder) direction, in the sensor
+// frame at the ray's own time.
+LidarPoint make_point(const ScanRay& ray, double r, float cos_incidence) {
+  const Eigen::Vector3d p_s = r * ray.dir_s;
+  LidarPoint pt;
+  pt.x_m = static_cast<float>(p_s.x());
+  pt.y_m = static_cast<float>(p_s.y());
+  pt.z_m = static_cast<float>(p_s.z());
+  pt.t_offset_s = static_cast<float>(ray.t_offset_s);
+  pt.range_m = static_cast<float>(r);
+  pt.intensity = std::min(1.0f, cos_incidence);
+  pt.ring = ray.ring;
+  return pt;
 }
 
 }  // namespace
@@ -85,12 +177,11 @@ SensorPoseW sensor_pose_w(const TruthSample& truth_b, const Mounting& mounting) 
 LidarSimulator::LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting)
     : scene_(scene), options_(options), mounting_(mounting), pattern_(options) {}
 
-void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
-                       int stride, float tfar, int num_threads, std::vector<float>& t_hit,
-                       std::vector<float>& cos_incidence) {
-  const std::size_t n = origin_w.size() / 3;
-  t_hit.assign(n, std::numeric_limits<float>::infinity());
-  cos_incidence.assign(n, 0.0f);
+void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
+                       float tfar, int num_threads, float* t_hit, float* cos_incidence) {
+  std::fill(t_hit, t_hit + n, std::numeric_limits<float>::infinity());
+  std::fill(cos_incidence, cos_incidence + n, 0.0f);
+  if (n == 0) return;
   const std::size_t block = 16u * static_cast<std::size_t>(stride);
   const std::size_t n_blocks = (n + block - 1) / block;
   const long n_packets = static_cast<long>(n_blocks * static_cast<std::size_t>(stride));
@@ -135,6 +226,15 @@ void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origi
   }
 }
 
+void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
+                       int stride, float tfar, int num_threads, std::vector<float>& t_hit,
+                       std::vector<float>& cos_incidence) {
+  const std::size_t n = origin_w.size() / 3;
+  t_hit.resize(n);
+  cos_incidence.resize(n);
+  cast_rays_packets(scene, origin_w.data(), dir_w.data(), n, stride, tfar, num_threads, t_hit.data(), cos_incidence.data());
+}
+
 LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, std::uint64_t run_seed,
                                std::uint64_t scan_index) const {
   if (truth.empty()) throw std::invalid_argument("LidarSimulator::scan: empty truth");
@@ -142,72 +242,59 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   out.t_start_s = t_start_s;
   out.t_end_s = t_start_s + pattern_.period_s();
 
-  std::vector<ScanRay> rays;
-  pattern_.generate(t_start_s, rays);
-  const std::size_t n = rays.size();
+  ScanPattern::Sweep sweep = pattern_.sweep(t_start_s);
+  const std::size_t n = sweep.size();
   Rng rng(run_seed, RandomStream::Lidar, scan_index);
 
-  // 1) each ray's cast direction (beam-divergence jitter drawn in ray order), from the sensor
-  //    pose at its own time, in w (one pass: no per-ray direction buffer)
+  // The stream: first the beam-divergence draws (two per ray, in ray order), then the
+  // measurement draws (two per ray, in ray order). The divergence draws are taken up front so
+  // that the rest runs block by block.
   const double half_div = 0.5 * options_.beam_divergence_rad;
+  std::vector<double> jitter_u(half_div > 0.0 ? 2 * n : 0);
+  for (double& u : jitter_u) u = rng.uniform();
+  // The measurement stream continues in a local copy whose address never escapes, so the
+  // generator state can stay in registers; `rng` itself went through calls (constructor),
+  // which kept the state in memory and put a store and a reload on every draw's dependency chain.
+  Rng noise_rng = rng;
+
   const PoseSampler poses(truth, mounting_, t_start_s, pattern_.period_s(), options_.pose_knot_spacing_s);
-  std::vector<float> origin_w(3 * n), dir_w(3 * n);
-  double t_cached = std::numeric_limits<double>::quiet_NaN();
-  Eigen::Matrix3d R_w_s = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p_w_s = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d dir_cast_s = rays[i].dir_s;
-    if (half_div > 0.0) {
-      const double r = half_div * std::sqrt(rng.uniform());
-      const double phi = 2.0 * kPi * rng.uniform();
-      Eigen::Vector3d e1, e2;
-      orthonormal_basis(rays[i].dir_s, e1, e2);
-      dir_cast_s = (rays[i].dir_s + std::tan(r) * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
-    }
-    if (rays[i].t_offset_s != t_cached) {  // spinning: all beams of a column share one pose
-      const PoseRt pose = poses.at(rays[i].t_offset_s);
-      R_w_s = pose.R_w_s;
-      p_w_s = pose.p_w_s;
-      t_cached = rays[i].t_offset_s;
-    }
-    const Eigen::Vector3d d_w = R_w_s * dir_cast_s;
-    for (int k = 0; k < 3; ++k) {
-      origin_w[3 * i + k] = static_cast<float>(p_w_s[k]);
-      dir_w[3 * i + k] = static_cast<float>(d_w[k]);
-    }
-  }
-
-  // 3) cast in coherent packets
-  std::vector<float> t_hit, cos_inc;
-  cast_rays_packets(scene_, origin_w, dir_w, pattern_.packet_stride(),
-                    static_cast<float>(options_.effective_max_range_m()), options_.num_threads, t_hit, cos_inc);
-
-  // 4) measurement model, sequential in ray order (two draws per ray, hit or not)
+  const int stride = pattern_.packet_stride();
+  const float tfar = static_cast<float>(options_.effective_max_range_m());
   const double cos_cutoff = std::cos(options_.grazing_cutoff_deg * kDegToRad);
+  const bool grazing_cutoff_on = options_.grazing_cutoff_deg < 90.0;
+  const double min_range = options_.min_range_m, dropout = options_.dropout_probability;
+  const double sigma = options_.range_sigma_m;
+  const std::size_t block = pipeline_block_rays(stride);
+  std::vector<ScanRay> rays;
+  std::vector<float> origin_w(3 * block), dir_w(3 * block), t_hit(block), cos_inc(block);
   out.points.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u_drop = rng.uniform();
-    if (!std::isfinite(t_hit[i])) {  // a miss still consumes its range-noise draw
-      rng.skip_normal();
-      continue;
+  for (std::size_t b0 = 0; b0 < n; b0 += block) {
+    // 0) the block's rays from the scan pattern
+    sweep.next(block, rays);
+    const std::size_t m = rays.size();
+    const ScanRay* rb = rays.data();
+    // 1) each ray's cast direction from the sensor pose at its own time, in w
+    cast_directions(poses, rb, m, jitter_u.empty() ? nullptr : jitter_u.data() + 2 * b0, half_div, origin_w.data(),
+                    dir_w.data());
+    // 2) cast in coherent packets
+    cast_rays_packets(scene_, origin_w.data(), dir_w.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
+                      cos_inc.data());
+    // 3) measurement model, sequential in ray order (two draws per ray, hit or not)
+    for (std::size_t i = 0; i < m; ++i) {
+      const double u_drop = noise_rng.uniform();
+      if (!std::isfinite(t_hit[i])) {  // a miss still consumes its range-noise draw
+        noise_rng.skip_normal();
+        continue;
+      }
+      const double noise = noise_rng.normal();
+      const double r_true = t_hit[i];
+      if (r_true < min_range) continue;
+      if (grazing_cutoff_on && cos_inc[i] < cos_cutoff) continue;
+      if (u_drop < dropout) continue;
+      const double r = r_true + sigma * noise;
+      if (r <= 0.0) continue;
+      out.points.push_back(make_point(rb[i], r, cos_inc[i]));
     }
-    const double noise = rng.normal();
-    const double r_true = t_hit[i];
-    if (r_true < options_.min_range_m) continue;
-    if (options_.grazing_cutoff_deg < 90.0 && cos_inc[i] < cos_cutoff) continue;
-    if (u_drop < options_.dropout_probability) continue;
-    const double r = r_true + options_.range_sigma_m * noise;
-    if (r <= 0.0) continue;
-    const Eigen::Vector3d p_s = r * rays[i].dir_s;
-    LidarPoint pt;
-    pt.x_m = static_cast<float>(p_s.x());
-    pt.y_m = static_cast<float>(p_s.y());
-    pt.z_m = static_cast<float>(p_s.z());
-    pt.t_offset_s = static_cast<float>(rays[i].t_offset_s);
-    pt.range_m = static_cast<float>(r);
-    pt.intensity = std::min(1.0f, cos_inc[i]);
-    pt.ring = rays[i].ring;
-    out.points.push_back(pt);
   }
   return out;
 }
