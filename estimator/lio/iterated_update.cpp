@@ -22,8 +22,8 @@ struct Correspondence {
   bool valid = false;
 };
 
-// kNN + plane fit for every point at pose (R, p).
-// Returns how many were answered by a cached voxel plane.
+// A plane for every point at pose (R, p): the cached plane of its map voxel if it has one
+// (opt.voxel_planes), else kNN + plane fit. Returns how many were answered by a voxel plane.
 std::size_t search(const LioOptions& opt, const VoxelHashMap& map, const std::vector<Eigen::Vector3f>& points_b,
                    const Eigen::Matrix3d& R, const Eigen::Vector3d& p, std::vector<Correspondence>* corr) {
   corr->assign(points_b.size(), Correspondence{});

@@ -19,7 +19,7 @@ struct VoxelMapOptions {
   NeighbourVoxels neighbours = NeighbourVoxels::Octant8;  // voxels searched by knn(); default Octant8
   // voxel_plane(): a voxel's plane needs this many points and passes fit_plane's tests with these
   int plane_min_points = 8;          // [-] default 8
-  double plane_threshold_m = 0.1;    // [m] default 0.1
+  double plane_threshold_m = 0.05;   // [m] default 0.05 (LioOptions::voxel_plane_threshold_m)
   double plane_min_extent_m = 0.2;   // [m] default 0.2
 };
 
