@@ -5,6 +5,8 @@ add_library(winta_evaluation STATIC
   gnss_outages.cpp
   error_series.cpp
   metrics.cpp
+  divergence.cpp
+  heading_observations.cpp
   odometry_drift.cpp
   run_evaluation.cpp
   statistics.cpp

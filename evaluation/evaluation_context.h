@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "evaluation/divergence.h"
+
 namespace winta::eval {
 
 struct EvaluationOptions {
@@ -16,6 +18,7 @@ struct EvaluationOptions {
   double truth_tolerance_s = 1e-6;       // [s] estimate samples further than this outside the truth span
                                          //     are ignored (truth is never extrapolated) (default 1e-6)
   bool per_recovery_metrics = true;      // also emit recovery_<i>_* keys, i = 1.. (default true)
+  DivergenceOptions divergence;          // when a method counts as diverged (divergence.h)
 
   // Names every bad field; empty when valid.
   std::vector<std::string> validate() const;

@@ -66,6 +66,10 @@ std::vector<std::string> EvaluationOptions::validate() const {
   if (!(divergence_position_m > 0.0)) bad.push_back("divergence_position_m must be > 0");
   if (!(max_jump_gap_s > 0.0)) bad.push_back("max_jump_gap_s must be > 0");
   if (!(truth_tolerance_s >= 0.0)) bad.push_back("truth_tolerance_s must be >= 0");
+  if (!(divergence.heading_bound_deg > 0.0)) bad.push_back("divergence.heading_bound_deg must be > 0");
+  if (!(divergence.position_bound_m > 0.0)) bad.push_back("divergence.position_bound_m must be > 0");
+  if (!(divergence.sigma_factor > 0.0)) bad.push_back("divergence.sigma_factor must be > 0");
+  if (!(divergence.min_duration_s >= 0.0)) bad.push_back("divergence.min_duration_s must be >= 0");
   return bad;
 }
 
@@ -229,6 +233,21 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
       v["recovery_position_jump_m"] = max_jump;
       if (has_attitude) v["recovery_heading_rmse_deg"] = rec_heading.value();
     }
+  }
+
+  // divergence: lost track without knowing it (divergence.h); the run's metrics stay as they are
+  {
+    const Divergence dp = position_divergence(errors, onset, o.divergence);
+    v["position_diverged"] = dp.diverged ? 1.0 : 0.0;
+    if (dp.diverged) v["position_diverged_at_s"] = dp.t_begin_s;
+    bool any = dp.diverged;
+    if (has_attitude) {
+      const Divergence dh = heading_divergence(errors, onset, o.divergence);
+      v["heading_diverged"] = dh.diverged ? 1.0 : 0.0;
+      if (dh.diverged) v["heading_diverged_at_s"] = dh.t_begin_s;
+      any = any || dh.diverged;
+    }
+    v["diverged"] = any ? 1.0 : 0.0;
   }
 
   // a NaN heading over the whole run is a failure too

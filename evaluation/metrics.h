@@ -9,6 +9,9 @@
 //   convergence_time_s / _0p5_s / _1_s and converged / converged_0p5 / converged_1 (0/1)
 //   heading_nees_mean, position_nees_mean (only if the trajectory carries covariances)
 //   outage_max_drift_m, outage_rms_drift_m (3-D position error during outages)
+//   diverged, heading_diverged, position_diverged (0/1) and heading_diverged_at_s,
+//     position_diverged_at_s (present when diverged): lost track beyond a bound and beyond the
+//     method's own sigma for a stated time (divergence.h); the run stays "ok" and its metrics count
 //   num_samples, failed (0/1)
 // A key is absent when it does not apply (no attitude, no outage, no covariance); it is NaN
 // when it applies but cannot be computed (e.g. a window without samples, never converged).

@@ -75,13 +75,18 @@ nlohmann::json summarize_batch(const std::vector<RunRecord>& records_in, const S
 
   nlohmann::json methods = nlohmann::json::object();
   nlohmann::json failures = nlohmann::json::object();
+  nlohmann::json diverged = nlohmann::json::object();
   for (const auto& [name, metric_keys] : keys) {
-    std::size_t failed = 0;
+    std::size_t failed = 0, n_diverged = 0;
     for (const RunRecord& r : records) {
       const auto m = r.methods.find(name);
       if (m == r.methods.end() ? !r.methods.empty() : method_failed(m->second)) ++failed;
+      if (m == r.methods.end()) continue;
+      const auto d = m->second.find("diverged");
+      if (d != m->second.end() && d->second == 1.0) ++n_diverged;
     }
     failures[name] = failed;
+    diverged[name] = n_diverged;
     nlohmann::json mj = nlohmann::json::object();
     for (const std::string& key : metric_keys) {
       mj[key] = to_json(summarize_sample(metric_column(records, name, key, opts.include_failed), opts.bootstrap));
@@ -90,6 +95,8 @@ nlohmann::json summarize_batch(const std::vector<RunRecord>& records_in, const S
   }
   out["methods"] = std::move(methods);
   out["failures"] = std::move(failures);
+  // diverged runs stay in every statistic above (excluding them would flatter the method)
+  out["diverged"] = std::move(diverged);
 
   nlohmann::json paired = nlohmann::json::object();
   for (const std::string& ref : opts.references) {

@@ -4,8 +4,10 @@
 //   methods:  <method>.<metric> -> {mean, std, median, p5, p95, ci95: [lo, hi], n}
 //   failures: <method> -> number of runs in which the method failed (metric "failed" == 1, or
 //             missing from a run that lists other methods)
+//   diverged: <method> -> number of runs in which the method diverged (metric "diverged" == 1,
+//             divergence.h); those runs are kept in every statistic
 //   paired:   <ref>_vs_<other>.<metric> -> {wilcoxon_p, win_rate, median_diff, n} for every
-//             reference method (default winta_gil and baseline) against every other method;
+//             reference method (default winta_gil, winta_gil_consistent and baseline) against every other method;
 //             win_rate = fraction of runs where ref's value < other's (lower is better).
 // Records are sorted by run index first, so the numbers do not depend on completion order or
 // on how shards were merged. Values that are NaN (or from failed methods, unless
@@ -25,10 +27,10 @@ namespace winta::eval {
 struct SummaryOptions {
   BootstrapOptions bootstrap;                                   // CI of the mean (B = 2000, 95 %)
   WilcoxonOptions wilcoxon;                                     // paired test settings
-  std::vector<std::string> references = {"winta_gil", "baseline"};  // methods compared pairwise to all others
+  std::vector<std::string> references = {"winta_gil", "winta_gil_consistent", "baseline"};  // compared pairwise to all others
   bool include_failed = false;   // use metric values of failed methods too (default false)
-  // metrics not summarised (bookkeeping keys); default: "failed", "num_samples"
-  std::vector<std::string> skip_metrics = {"failed", "num_samples"};
+  // metrics not summarised (bookkeeping keys); default: "failed", "num_samples", the divergence times
+  std::vector<std::string> skip_metrics = {"failed", "num_samples", "heading_diverged_at_s", "position_diverged_at_s"};
   bool per_recovery = false;     // also summarise recovery_<i>_* keys (default false)
 
   std::vector<std::string> validate() const;

@@ -9,8 +9,9 @@ namespace winta::eval {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const std::vector<std::string> kTable2Methods = {"lio_only", "gnss_ins", "baseline", "winta_gil"};
-const std::vector<std::string> kTable3Methods = {"gnss_only", "lio_only", "gnss_ins", "baseline", "winta_gil"};
+const std::vector<std::string> kTable2Methods = {"lio_only", "gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"};
+const std::vector<std::string> kTable3Methods = {"gnss_only", "lio_only", "gnss_ins", "baseline", "winta_gil",
+                                                 "winta_gil_consistent"};
 const std::vector<std::string> kAblationMethods = {"winta_gil", "baseline", "no_imu_comp", "no_quality_filter",
                                                    "half_weight"};
 
@@ -205,8 +206,17 @@ void write_all(std::ostream& out, const std::vector<NamedSummary>& summaries, co
   }
   const std::string legend =
       "Cells: mean (median) [95 % bootstrap CI of the mean]; p = two-sided Wilcoxon signed-rank test, paired "
-      "by run, against " + method_display_name(o.baseline) + ". Bold: lowest mean.";
+      "by run, against " + method_display_name(o.baseline) + ". Bold: lowest mean. Runs in which a method "
+      "diverged (lost track beyond evaluation.divergence bounds and its own sigmas) stay in its statistics.";
   out << (latex ? "% " : "") << legend << "\n";
+  for (const auto& s : summaries) {
+    std::string line;
+    const nlohmann::json diverged = s.summary.value("diverged", nlohmann::json::object());
+    for (const auto& [method, count] : diverged.items())
+      if (count.is_number() && count.get<double>() > 0)
+        line += (line.empty() ? "" : ", ") + method_display_name(method) + " " + count.dump();
+    if (!line.empty()) out << (latex ? "% " : "") << "Diverged runs, " << s.name << ": " << line << ".\n";
+  }
 }
 }  // namespace
 

@@ -1,8 +1,11 @@
-# winta_ins: strapdown mechanization, error-state EKF and the common static initialization.
+# winta_ins: strapdown mechanization, error-state EKF and the common initialization (static
+# detection, levelling, in-motion alignment).
 add_library(winta_ins STATIC
   strapdown.cpp
   error_state_ekf.cpp
   initialization.cpp
+  static_detector.cpp
+  motion_alignment.cpp
   covariance_utils.cpp
 )
 winta_target_defaults(winta_ins)

@@ -17,71 +17,20 @@ std::vector<std::string> InitOptions::validate() const {
   positive(static_accel_std_max_mps2, "static_accel_std_max_mps2");
   positive(static_accel_dev_max_mps2, "static_accel_dev_max_mps2");
   positive(static_accel_change_max_mps2, "static_accel_change_max_mps2");
-  positive(static_gnss_motion_m, "static_gnss_motion_m");
+  positive(static_noise_ratio, "static_noise_ratio");
+  positive(static_accel_noise_floor_mps2, "static_accel_noise_floor_mps2");
+  positive(static_gyro_noise_floor_rad_s, "static_gyro_noise_floor_rad_s");
+  positive(static_onset_sigma, "static_onset_sigma");
+  positive(static_gnss_sigma_factor, "static_gnss_sigma_factor");
+  if (!(static_gnss_motion_floor_m >= 0.0)) bad.push_back("static_gnss_motion_floor_m must be >= 0");
   if (!(min_static_s >= 0.0)) bad.push_back("min_static_s must be >= 0");
   positive(unlevelled_roll_pitch_sigma_deg, "unlevelled_roll_pitch_sigma_deg");
+  positive(moving_roll_pitch_sigma_deg, "moving_roll_pitch_sigma_deg");
   positive(moving_velocity_sigma_mps, "moving_velocity_sigma_mps");
+  positive(alignment_max_gap_s, "alignment_max_gap_s");
+  if (!(course_min_speed_mps >= 0.0)) bad.push_back("course_min_speed_mps must be >= 0");
+  positive(course_yaw_sigma_deg, "course_yaw_sigma_deg");
   return bad;
-}
-
-StaticStart detect_static_start(const std::vector<ImuSample>& imu, const std::vector<GnssSample>& gnss,
-                                const InitOptions& o) {
-  StaticStart st;
-  if (imu.empty()) return st;
-  st.t_begin_s = imu.front().t_s - imu.front().dt_s;
-  // GNSS motion onset: first epoch farther than the threshold from the first usable epoch
-  double t_gnss_motion = 1e300;
-  const GnssSample* first = nullptr;
-  for (const auto& g : gnss) {
-    if (g.status == GnssStatus::None) continue;
-    if (!first) { first = &g; continue; }
-    if ((g.p_n_m - first->p_n_m).head<2>().norm() > o.static_gnss_motion_m) { t_gnss_motion = g.t_s; break; }
-  }
-  // IMU: slide a window of static_window_s; the static part ends at the start of the first
-  // window that fails (so the motion onset itself is never averaged in).
-  const double g_nom = 9.80;
-  std::size_t end = imu.size();  // exclusive index of the static part
-  std::size_t w0 = 0;
-  Eigen::Vector3d sum_w = Eigen::Vector3d::Zero(), sum_fv = Eigen::Vector3d::Zero();
-  Eigen::Vector3d f_ref = Eigen::Vector3d::Zero();  // mean specific force of the first full window
-  bool have_ref = false;
-  double sum_f = 0.0, sum_f2 = 0.0, sum_dt = 0.0;
-  for (std::size_t k = 0; k < imu.size(); ++k) {
-    const ImuSample& s = imu[k];
-    if (s.t_s > t_gnss_motion) { end = k; break; }
-    if (!(s.dt_s > 0)) continue;
-    const double fn = s.dvel_b_mps.norm() / s.dt_s;
-    sum_w += s.dtheta_b_rad; sum_fv += s.dvel_b_mps; sum_f += fn; sum_f2 += fn * fn; sum_dt += s.dt_s;
-    while (w0 < k && imu[k].t_s - imu[w0].t_s >= o.static_window_s) {
-      const ImuSample& r = imu[w0];
-      const double fr = r.dt_s > 0 ? r.dvel_b_mps.norm() / r.dt_s : 0.0;
-      if (r.dt_s > 0) { sum_w -= r.dtheta_b_rad; sum_fv -= r.dvel_b_mps; sum_f -= fr; sum_f2 -= fr * fr; sum_dt -= r.dt_s; }
-      ++w0;
-    }
-    const double n = static_cast<double>(k - w0 + 1);
-    if (s.t_s - st.t_begin_s < o.static_window_s || n < 2) continue;  // window not full yet
-    const double mean_f = sum_f / n;
-    const double var_f = std::max(0.0, sum_f2 / n - mean_f * mean_f);
-    // a pure forward acceleration from rest barely changes |f| (9.80 -> 9.85 m/s^2 at 1 m/s^2):
-    // also compare the window-mean specific-force vector with the first window's
-    const Eigen::Vector3d mean_fv = sum_fv / sum_dt;
-    if (!have_ref) { f_ref = mean_fv; have_ref = true; }
-    const bool still = (sum_w / sum_dt).norm() < o.static_gyro_max_rad_s &&
-                       (mean_fv - f_ref).norm() < o.static_accel_change_max_mps2 &&
-                       std::sqrt(var_f) < o.static_accel_std_max_mps2 &&
-                       std::abs(mean_f - g_nom) < o.static_accel_dev_max_mps2;
-    if (!still) { end = w0; break; }
-  }
-  Eigen::Vector3d sw = Eigen::Vector3d::Zero(), sv = Eigen::Vector3d::Zero();
-  double T = 0.0;
-  for (std::size_t k = 0; k < end; ++k) {
-    sw += imu[k].dtheta_b_rad; sv += imu[k].dvel_b_mps; T += imu[k].dt_s;
-  }
-  st.num_samples = static_cast<int>(end);
-  st.t_end_s = end > 0 ? imu[end - 1].t_s : st.t_begin_s;
-  if (T > 0) { st.mean_omega_b_rad_s = sw / T; st.mean_f_b_mps2 = sv / T; }
-  st.found = T > 0 && (st.t_end_s - st.t_begin_s) >= o.min_static_s;
-  return st;
 }
 
 std::pair<double, double> level_from_specific_force(const Eigen::Vector3d& f) {
@@ -127,6 +76,80 @@ void static_gyro_bias_covariance(const LocalNedFrame& frame, const Eigen::Matrix
   P.block<3, 3>(PHI_ID, BG_ID) = (A * P_phi).transpose();
 }
 
+
+// The attitude, velocity and biases an initialization starts from, before the position and P0.
+struct LevelledStart {
+  std::size_t gnss_index = 0;
+  NavState x0;  // position filled in by the caller
+  ImuErrors errors0;
+  double roll_pitch_sigma_deg = 0.0, velocity_sigma_mps = 0.0, yaw_sigma_rad = 0.0;
+  std::string note;
+};
+
+Eigen::Vector3d static_gyro_bias(const LocalNedFrame& frame, const Eigen::Matrix3d& C_n_b, const StaticStart& st) {
+  return st.mean_omega_b_rad_s - C_n_b.transpose() * earth_rate_n_rad_s(frame.origin().lat_rad);
+}
+
+// At rest at the first fix: level from the static mean, zero velocity.
+LevelledStart start_static(const LocalNedFrame& frame, const std::vector<GnssSample>& gnss, std::size_t i0,
+                           const InitialHeading& heading, const StaticStart& st, const InitOptions& o,
+                           const EkfOptions& ekf) {
+  LevelledStart s;
+  const GnssSample& g0 = gnss[i0];
+  s.gnss_index = i0;
+  const auto [roll, pitch] = level_from_specific_force(st.mean_f_b_mps2);
+  s.x0.t_s = g0.t_s;
+  s.x0.q_n_b = quat_from_euler(roll, pitch, heading.yaw_rad);
+  if (o.init_gyro_bias) s.errors0.gyro_bias_b_rad_s = static_gyro_bias(frame, s.x0.q_n_b.toRotationMatrix(), st);
+  s.roll_pitch_sigma_deg = ekf.init_roll_pitch_sigma_deg;
+  s.velocity_sigma_mps = ekf.init_velocity_sigma_mps;
+  s.yaw_sigma_rad = heading.sigma_rad;
+  s.note = "levelled from " + std::to_string(st.t_end_s - st.t_begin_s) + " s static start (" + st.end_reason + ")";
+  return s;
+}
+
+// Moving at the first fix: the in-motion alignment (motion_alignment.h), or, without three
+// close epochs, roll = pitch = 0 with a wide sigma and the velocity from the next epoch.
+LevelledStart start_in_motion(const LocalNedFrame& frame, const std::vector<ImuSample>& imu,
+                              const std::vector<GnssSample>& gnss, std::size_t i0, const InitialHeading& heading,
+                              const StaticStart& st, const InitOptions& o) {
+  LevelledStart s;
+  const std::string why_not_static = st.found ? "static start ended before the first fix"
+                                              : "no static start (" + st.end_reason + ")";
+  Eigen::Vector3d bg = Eigen::Vector3d::Zero();
+  if (st.found && o.init_gyro_bias) {  // the static mean still holds: the level attitude is unknown here, the
+    const Eigen::Matrix3d C = quat_from_euler(0, 0, heading.yaw_rad).toRotationMatrix();  // Earth rate barely
+    bg = static_gyro_bias(frame, C, st);                                                  // depends on it
+  }
+  s.errors0.gyro_bias_b_rad_s = bg;
+  s.velocity_sigma_mps = o.moving_velocity_sigma_mps;
+  const MotionAlignment al = align_in_motion(frame, imu, gnss, i0, heading.yaw_rad, heading.sigma_rad, bg, o);
+  if (al.ok) {
+    s.gnss_index = al.gnss_index;
+    s.x0.t_s = al.t_s;
+    s.x0.q_n_b = al.q_n_b;
+    s.x0.v_n_mps = al.v_n_mps;
+    s.roll_pitch_sigma_deg = o.moving_roll_pitch_sigma_deg;
+    s.yaw_sigma_rad = al.yaw_sigma_rad;
+    s.note = why_not_static + "; in-motion alignment at the third GNSS epoch, GNSS acceleration " +
+             std::to_string(al.a_n_mps2.norm()) + " m/s^2 removed" + (al.yaw_from_course ? ", yaw from the GNSS course" : "");
+    return s;
+  }
+  s.gnss_index = i0;
+  s.x0.t_s = gnss[i0].t_s;
+  s.x0.q_n_b = quat_from_euler(0.0, 0.0, heading.yaw_rad);
+  for (std::size_t i = i0 + 1; i < gnss.size(); ++i) {  // velocity from the next epoch (one epoch of look-ahead)
+    if (gnss[i].status == GnssStatus::None) continue;
+    const double dt = gnss[i].t_s - gnss[i0].t_s;
+    if (dt > 0 && dt < o.alignment_max_gap_s) s.x0.v_n_mps = (gnss[i].p_n_m - gnss[i0].p_n_m) / dt;
+    break;
+  }
+  s.roll_pitch_sigma_deg = o.unlevelled_roll_pitch_sigma_deg;
+  s.yaw_sigma_rad = heading.sigma_rad;
+  s.note = why_not_static + "; no in-motion alignment (" + al.reason + "): roll = pitch = 0";
+  return s;
+}
+
 }  // namespace
 
 Initialization initialize_navigation(const LocalNedFrame& frame, const std::vector<ImuSample>& imu,
@@ -147,47 +170,30 @@ Initialization initialize_navigation(const LocalNedFrame& frame, const std::vect
   }
   if (i0 == gnss.size()) { init.reason = "no usable GNSS epoch within the IMU span"; return init; }
   const GnssSample& g0 = gnss[i0];
-  init.first_gnss_index = i0;
-  init.static_start = detect_static_start(imu, gnss, o);
+  ImuWhiteNoise noise;
+  noise.gyro_arw_rad_sqrt_s = ekf.gyro_arw_deg_sqrt_h * kDegToRad / 60.0;
+  noise.accel_vrw_mps_sqrt_s = ekf.accel_vrw_mps_sqrt_h / 60.0;
+  init.static_start = detect_static_start(imu, gnss, o, noise);
   const StaticStart& st = init.static_start;
-
-  double roll = 0.0, pitch = 0.0;
-  double rp_sigma_deg = ekf.init_roll_pitch_sigma_deg;
   const bool static_at_fix = st.found && g0.t_s <= st.t_end_s + 1e-9;
-  if (st.found) {
-    std::tie(roll, pitch) = level_from_specific_force(st.mean_f_b_mps2);
-    init.note = "levelled from " + std::to_string(st.t_end_s - st.t_begin_s) + " s static start";
-  } else {
-    rp_sigma_deg = o.unlevelled_roll_pitch_sigma_deg;
-    init.note = "no static start: roll = pitch = 0";
-  }
-  init.x0.t_s = g0.t_s;
-  init.x0.q_n_b = quat_from_euler(roll, pitch, heading.yaw_rad);
-  const Eigen::Matrix3d C = init.x0.q_n_b.toRotationMatrix();
-  init.x0.p_n_m = g0.p_n_m - C * mounting.p_b_antenna_m;
-  double vel_sigma = ekf.init_velocity_sigma_mps;
-  if (!static_at_fix) {
-    // in motion at the first fix: velocity from the next GNSS epoch (lever-arm rotation neglected)
-    for (std::size_t i = i0 + 1; i < gnss.size(); ++i) {
-      if (gnss[i].status == GnssStatus::None) continue;
-      const double dt = gnss[i].t_s - g0.t_s;
-      if (dt > 0 && dt < 2.5) init.x0.v_n_mps = (gnss[i].p_n_m - g0.p_n_m) / dt;
-      break;
-    }
-    vel_sigma = o.moving_velocity_sigma_mps;
-  }
-  if (st.found && o.init_gyro_bias) {
-    const Eigen::Vector3d w_ie_b = C.transpose() * earth_rate_n_rad_s(frame.origin().lat_rad);
-    init.errors0.gyro_bias_b_rad_s = st.mean_omega_b_rad_s - w_ie_b;
-  }
+  const LevelledStart start = static_at_fix ? start_static(frame, gnss, i0, heading, st, o, ekf)
+                                            : start_in_motion(frame, imu, gnss, i0, heading, st, o);
+  init.first_gnss_index = start.gnss_index;
+  init.in_motion = !static_at_fix;
+  init.note = start.note;
+  init.x0 = start.x0;
+  init.errors0 = start.errors0;
+  const GnssSample& g = gnss[start.gnss_index];
+  init.x0.p_n_m = g.p_n_m - init.x0.q_n_b.toRotationMatrix() * mounting.p_b_antenna_m;
   EkfOptions e = ekf;
-  e.init_roll_pitch_sigma_deg = rp_sigma_deg;
-  e.init_velocity_sigma_mps = vel_sigma;
+  e.init_roll_pitch_sigma_deg = start.roll_pitch_sigma_deg;
+  e.init_velocity_sigma_mps = start.velocity_sigma_mps;
   const Eigen::Vector3d pos_sigma = ekf.init_position_sigma_m > 0
                                         ? Eigen::Vector3d::Constant(ekf.init_position_sigma_m)
-                                        : Eigen::Vector3d(g0.sigma_ned_m);
-  init.P0 = initial_covariance(e, pos_sigma, heading.sigma_rad);
-  if (st.found && o.init_gyro_bias) static_gyro_bias_covariance(frame, C, st, ekf, init.P0);
+                                        : Eigen::Vector3d(g.sigma_ned_m);
+  init.P0 = initial_covariance(e, pos_sigma, start.yaw_sigma_rad);
+  if (st.found && o.init_gyro_bias)
+    static_gyro_bias_covariance(frame, init.x0.q_n_b.toRotationMatrix(), st, ekf, init.P0);
   init.ok = true;
   return init;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Initialization shared by every method (so that comparisons are fair):
-//  - static start detected from the IMU (windowed gyro mean and specific-force spread) and
-//    ended early if the GNSS position moves;
-//  - roll/pitch from the mean specific force of the static start (levelling);
+//  - static start only from evidence: the IMU's statistics against its noise, confirmed by
+//    GNSS where available (static_detector.h); no levelling and no ZUPT over data that moves;
+//  - roll/pitch from the mean specific force of the static start (levelling), or, starting in
+//    motion, from the specific force minus the acceleration GNSS observes (motion_alignment.h);
 //  - gyro bias from the static gyro mean minus the Earth rate (optional);
 //  - heading = a prior supplied by the caller (truth + N(0, sigma) in simulation): a low-cost
 //    IMU cannot gyrocompass (Earth rate 15 deg/h is below its bias), see estimator/docs/math.md;
@@ -17,6 +18,9 @@
 #include "core/imu_sample.h"
 #include "core/mounting.h"
 #include "estimator/ins/error_state_ekf.h"
+#include "estimator/ins/initialization_options.h"
+#include "estimator/ins/motion_alignment.h"
+#include "estimator/ins/static_detector.h"
 #include "estimator/ins/nav_state.h"
 
 namespace winta::est {
@@ -27,45 +31,18 @@ struct InitialHeading {
   double sigma_rad = 0.0;  // [rad]; 0 = exact (a tiny floor keeps P positive definite)
 };
 
-struct InitOptions {
-  double static_window_s = 0.5;            // sliding window of the static detector [s]. Default 0.5.
-  double static_gyro_max_rad_s = 0.0175;   // max |window-mean gyro rate| [rad/s]. Default 0.0175 (1 deg/s).
-  double static_accel_std_max_mps2 = 0.1;  // max std of |f| within the window [m/s^2]. Default 0.1.
-  double static_accel_dev_max_mps2 = 0.3;  // max ||f| - g| of the window mean [m/s^2]. Default 0.3.
-  double static_accel_change_max_mps2 = 0.1;  // max |window-mean f - first-window mean f| [m/s^2]. Default 0.1.
-  double static_gnss_motion_m = 0.3;       // GNSS horizontal displacement from the first epoch that ends it [m]. Default 0.3.
-  double min_static_s = 1.0;               // shorter static starts are not used for levelling [s]. Default 1.0.
-  bool init_gyro_bias = true;              // gyro bias = static gyro mean - C_b_n omega_ie. Default true.
-  GnssStatus min_first_fix_status = GnssStatus::Single;  // worst status accepted for the initial position. Default Single.
-  double unlevelled_roll_pitch_sigma_deg = 3.0;  // roll/pitch sigma when no static start exists (roll = pitch = 0) [deg]. Default 3.
-  double moving_velocity_sigma_mps = 0.5;  // initial velocity sigma when starting in motion (GNSS differences) [m/s]. Default 0.5.
-
-  std::vector<std::string> validate() const;
-};
-
-struct StaticStart {
-  bool found = false;          // at least min_static_s of static data at the beginning
-  double t_begin_s = 0.0;      // start of the first IMU interval
-  double t_end_s = 0.0;        // end of the static interval (motion onset) [s]
-  Eigen::Vector3d mean_f_b_mps2 = Eigen::Vector3d::Zero();        // mean specific force
-  Eigen::Vector3d mean_omega_b_rad_s = Eigen::Vector3d::Zero();   // mean angular rate
-  int num_samples = 0;
-};
-
-StaticStart detect_static_start(const std::vector<ImuSample>& imu, const std::vector<GnssSample>& gnss,
-                                const InitOptions& options);
-
 // Roll and pitch [rad] of R_n_b from a static specific force f_b = C_b_n (0, 0, -g).
 std::pair<double, double> level_from_specific_force(const Eigen::Vector3d& f_b_mps2);
 
 struct Initialization {
   bool ok = false;
   std::string reason;                  // why not ok
-  NavState x0;                         // at the first usable GNSS epoch
+  NavState x0;                         // at the first usable GNSS epoch (static) or the third (in motion)
   ImuErrors errors0;
   EkfMatrix P0;
   StaticStart static_start;
   std::size_t first_gnss_index = 0;    // index of the epoch that gave the position
+  bool in_motion = false;              // initialised by the in-motion alignment
   std::string note;                    // how it was initialized (for the event log)
 };
 

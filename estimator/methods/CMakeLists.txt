@@ -1,4 +1,4 @@
-# winta_methods: the eight named methods on one run's precomputed streams (IMU, GNSS, LIO
+# winta_methods: the nine named methods on one run's precomputed streams (IMU, GNSS, LIO
 # odometry). Never links the LIO or the simulator.
 add_library(winta_methods STATIC
   method_id.cpp
@@ -9,6 +9,7 @@ add_library(winta_methods STATIC
   fused_methods.cpp
   lio_velocity_covariance.cpp
   lio_drift_model.cpp
+  lio_pose_fusion.cpp
 )
 winta_target_defaults(winta_methods)
 target_link_libraries(winta_methods PUBLIC winta_core winta_ins winta_wintagil Eigen3::Eigen)

@@ -1,5 +1,6 @@
 #pragma once
 // What every method consumes (the streams a real log gives; never truth) and what it returns.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/odometry_sample.h"
 #include "core/trajectory.h"
 #include "estimator/ins/initialization.h"
+#include "estimator/winta/winta_decisions.h"
 
 namespace winta::est {
 
@@ -28,6 +30,7 @@ struct EstimatorInput {
 struct MethodResult {
   Trajectory trajectory;        // see run_method.h for the output times of each method
   EventLog events;              // decisions and injected updates, in time order
+  std::optional<WintaDecisions> winta;  // the WinTA-GIL methods: what the pipeline decided
   bool failed = false;          // diverged / NaN / missing input: trajectory holds what came before
   std::string failure_reason;
 };

@@ -24,6 +24,9 @@ std::vector<std::string> EstimatorOptions::validate() const {
   if (!(nhc_sigma_mps >= 0.0) || !std::isfinite(nhc_sigma_mps)) bad.push_back("nhc_sigma_mps must be >= 0");
   positive(lio_velocity_sigma_mps, "lio_velocity_sigma_mps");
   positive(lio_update_rate_hz, "lio_update_rate_hz");
+  positive(lio_pose.anchor_yaw_sigma_rad, "lio_pose.anchor_yaw_sigma_rad");
+  positive(lio_pose.position_sigma_floor_m, "lio_pose.position_sigma_floor_m");
+  positive(lio_pose.yaw_sigma_floor_rad, "lio_pose.yaw_sigma_floor_rad");
   auto nonneg = [&](double v, const char* name) {
     if (!(v >= 0.0) || !std::isfinite(v)) bad.push_back(std::string(name) + " must be >= 0");
   };

@@ -6,14 +6,30 @@
 
 #include "estimator/ins/ekf_options.h"
 #include "estimator/ins/initialization.h"
+#include "estimator/methods/lio_pose_fusion.h"
 #include "estimator/winta/winta_options.h"
 
 namespace winta::est {
 
+// The testbed's additions to WinTA-GIL that make its injection consistent with the filter it feeds
+// (estimator/docs/math.md, "Re-used GNSS information"); used by winta_gil_consistent only, so
+// that winta_gil stays the paper's method.
+struct WintaConsistency {
+  bool discount_reused_gnss = true;      // inject only the yaw information the filter lacks. Default true.
+  double informative_sigma_ratio = 0.8;  // inject only when sigma <= ratio * the filter's yaw sigma; 0 = off [-]. Default 0.8.
+  bool geometric_sigma_floor = true;     // floor sigma_psi at the window-geometry yaw sigma. Default true.
+};
+
+// How the Baseline family (baseline, winta_gil and its variants) fuses the LIO (math.md,
+// "Baseline LIO fusion"). Velocity: the LIO body velocity, which needs no l->n yaw. Pose: the
+// LIO pose through an l->n transform anchored from the filter (lio_pose_fusion.h).
+enum class LioFusion { Velocity = 0, Pose = 1 };
+
 struct EstimatorOptions {
   EkfOptions ekf;        // INS/EKF noise and initial uncertainty
   InitOptions init;      // static detection, levelling, gyro-bias init
-  WintaOptions winta;    // WinTA-GIL (methods 5-8; the runner sets the ablation flags and method name)
+  WintaOptions winta;    // WinTA-GIL as published (methods 5-9; the runner sets the ablation flags and method name)
+  WintaConsistency winta_consistent;  // what winta_gil_consistent adds
 
   double output_rate_hz = 10.0;            // fused methods output on this grid plus at every GNSS epoch [Hz]. Default 10.
 
@@ -50,6 +66,8 @@ struct EstimatorOptions {
   // seq001 (tau ~ 1-2.3 s), 4-50 elsewhere (math.md, "LIO covariances").
   double lio_velocity_correlation_s = 1.0;
   double lio_update_rate_hz = 10.0;        // at most this many LIO updates per second [Hz]. Default 10.
+  LioFusion lio_fusion = LioFusion::Velocity;  // Default velocity (the reason: math.md, "Baseline LIO fusion").
+  LioPoseFusionOptions lio_pose;           // pose fusion only; its drift model is taken from lio_drift_* below
   bool lio_skip_degenerate = true;         // do not use samples flagged degenerate. Default true.
 
   // --- lio_only: drift of the dead-reckoned LIO (random walk in distance; lio_drift_model.h) ---

@@ -8,6 +8,7 @@
 
 #include "core/rotation.h"
 #include "estimator/ins/error_state_ekf.h"
+#include "estimator/methods/lio_pose_fusion.h"
 #include "estimator/methods/lio_velocity_covariance.h"
 #include "estimator/methods/methods_internal.h"
 #include "estimator/winta/winta_gil.h"
@@ -94,6 +95,11 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
     if (id == MethodId::NoImuComp) wo.imu_compensation = false;
     if (id == MethodId::NoQualityFilter) wo.quality_filter = false;
     if (id == MethodId::HalfWeight) wo.injection_weight = 0.5;
+    if (id == MethodId::WintaGilConsistent) {
+      wo.discount_reused_gnss = o.winta_consistent.discount_reused_gnss;
+      wo.informative_sigma_ratio = o.winta_consistent.informative_sigma_ratio;
+      wo.geometric_sigma_floor = o.winta_consistent.geometric_sigma_floor;
+    }
     winta.emplace(wo, in.mounting);
   }
 
@@ -153,6 +159,16 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
     }
   }
 
+  // pose fusion (estimator.baseline.lio_fusion = pose): velocity updates until it is anchored
+  std::optional<LioPoseFusion> pose_fusion;
+  if (use_lio && o.lio_fusion == LioFusion::Pose) {
+    LioPoseFusionOptions po = o.lio_pose;
+    po.drift = {o.lio_drift_yaw_rad2_per_m, o.lio_drift_pos_h_m2_per_m, o.lio_drift_pos_v_m2_per_m,
+                o.lio_drift_degenerate_factor};
+    pose_fusion.emplace(po);
+  }
+  bool reanchor = false;  // a WinTA-GIL heading was injected: fix the l->n transform anew
+
   int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_zupt = 0, n_heading = 0, n_nhc = 0;
   double last_lio_update_t = -1e300;
   std::size_t e = 0;
@@ -190,6 +206,21 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
           if (o.lio_skip_degenerate && l.degenerate) break;
           if (!v_lio[ev.index].allFinite() || !l.q_l_b.coeffs().allFinite()) break;
           if (ev.t_s - last_lio_update_t < 1.0 / o.lio_update_rate_hz - kEps) break;
+          if (pose_fusion) {
+            const double yaw_sigma = std::sqrt(ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
+            if (reanchor || (!pose_fusion->anchored() && yaw_sigma <= o.lio_pose.anchor_yaw_sigma_rad)) {
+              pose_fusion->anchor(ekf.nav(), l);
+              reanchor = false;
+              r.events.push_back(make_event(ev.t_s, name, "lio_anchor", "l->n transform fixed from the filter pose"));
+              last_lio_update_t = ev.t_s;
+              break;
+            }
+            if (pose_fusion->anchored()) {
+              if (pose_fusion->update(ekf, l).applied) ++n_lio;
+              last_lio_update_t = ev.t_s;
+              break;
+            }
+          }
           // body velocity from the LIO: v_b = R_l_b^T v_l does not depend on the yaw of l in n
           const Eigen::Vector3d v_b = l.q_l_b.conjugate() * v_lio[ev.index];
           // the LIO's velocity covariance rotated into b, floored at sigma^2 (lio_velocity_covariance.h)
@@ -239,6 +270,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
                            {"nis", u.nis}};
               r.events.push_back(he);
               if (u.applied) ++n_heading;
+              if (u.applied && pose_fusion && pose_fusion->anchored()) reanchor = true;
             }
           }
           if (started) {
@@ -270,6 +302,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
                 {"gyro_bias_z_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.z() * kRadToDeg * 3600.0}};
   if (o.nhc_sigma_mps > 0.0) sum.values["nhc_updates"] = n_nhc;  // absent when off: outputs unchanged
   r.events.push_back(sum);
+  if (winta) r.winta = winta->decisions();
   return r;
 }
 

@@ -5,12 +5,13 @@
 
 namespace winta::est {
 namespace {
-constexpr std::array<std::pair<MethodId, const char*>, 8> kNames{{
+constexpr std::array<std::pair<MethodId, const char*>, 9> kNames{{
     {MethodId::GnssOnly, "gnss_only"},
     {MethodId::LioOnly, "lio_only"},
     {MethodId::GnssIns, "gnss_ins"},
     {MethodId::Baseline, "baseline"},
     {MethodId::WintaGil, "winta_gil"},
+    {MethodId::WintaGilConsistent, "winta_gil_consistent"},
     {MethodId::NoImuComp, "no_imu_comp"},
     {MethodId::NoQualityFilter, "no_quality_filter"},
     {MethodId::HalfWeight, "half_weight"},

@@ -101,6 +101,7 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
   const double t_s = window_.back().t_s;
   const std::string cause = state_ == TriggerState::Steady ? "periodic" : to_string(state_);
   const double state_value = static_cast<double>(static_cast<int>(state_));
+  ++decisions_.windows;
 
   // matched pairs (Eq. 6-8) for every epoch; LIO after the older epochs is available by now
   std::vector<MatchedPair> pairs;
@@ -109,6 +110,7 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
     if (!m) {
       log_event(log, t_s, "trigger", {{"accept", 0.0}, {"state", state_value}, {"t_unmatched_s", g.t_s}},
                 cause + ": reject lio_missing");
+      count_rejection("lio_missing");
       return std::nullopt;
     }
     pairs.push_back(*m);
@@ -133,7 +135,10 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
              {"mean_disp_lio_m", d.mean_lio_m},
              {"mean_disp_gnss_m", d.mean_gnss_m}},
             cause + ": " + (d.accept ? std::string("accept") : "reject " + d.reason));
-  if (!d.accept) return std::nullopt;
+  if (!d.accept) {
+    count_rejection(d.reason);
+    return std::nullopt;
+  }
 
   // windowed alignment (Eq. 8-11)
   // Per-axis horizontal noise of each pair, for the predicted yaw sigma: GNSS plus the LIO error
@@ -169,6 +174,7 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
             a.message);
   if (!a.ok) {
     log_event(log, t_s, "reject", {{"state", state_value}}, "align_failed: " + a.message);
+    count_rejection("align_failed");
     return std::nullopt;
   }
 
@@ -183,6 +189,7 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
                {"threshold_deg", r.threshold_rad * kRadToDeg},
                {"delta_p_m", a.residual_rms_m}},
               r.reason);
+    count_rejection(r.reason);
     return std::nullopt;
   }
 
@@ -206,6 +213,7 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
                {"sigma_ratio", dec.sigma_ratio},
                {"psi_deg", a.yaw_rad * kRadToDeg}},
               "not_informative");
+    count_rejection("not_informative");
     set_state(TriggerState::Steady, t_s, log);
     return std::nullopt;
   }
@@ -227,6 +235,8 @@ std::optional<HeadingObservation> WintaGil::evaluate_window(const FilterFeedback
              {"yaw_diff_halves_deg", r.yaw_diff_rad * kRadToDeg}},
             cause);
   last_injection_t_s_ = t_s;
+  ++decisions_.injections;
+  decisions_.injected.push_back({obs.t_s, obs.yaw_rad, obs.sigma_rad, yaw_crb_sigma_rad(points), static_cast<int>(state_)});
   set_state(TriggerState::Steady, t_s, log);
   return obs;
 }

@@ -20,6 +20,7 @@
 #include "core/mounting.h"
 #include "core/odometry_sample.h"
 #include "estimator/winta/sensor_buffers.h"
+#include "estimator/winta/winta_decisions.h"
 #include "estimator/winta/winta_options.h"
 
 namespace winta::est {
@@ -54,6 +55,7 @@ class WintaGil {
 
   TriggerState state() const { return state_; }
   const WintaOptions& options() const { return options_; }
+  const WintaDecisions& decisions() const { return decisions_; }
 
  private:
   std::optional<HeadingObservation> evaluate_window(const FilterFeedback& feedback, EventLog* log);
@@ -61,6 +63,7 @@ class WintaGil {
   void log_event(EventLog* log, double t_s, const std::string& kind, std::map<std::string, double> values,
                  const std::string& note) const;
   void prune_buffers(double t_now_s);
+  void count_rejection(const std::string& reason) { ++decisions_.rejections[reason]; }
 
   WintaOptions options_;
   Mounting mounting_;
@@ -71,6 +74,7 @@ class WintaGil {
   double last_usable_t_s_ = -1e300;     // time of the newest usable epoch
   bool has_usable_ = false;
   double last_injection_t_s_ = -1e300;  // time of the last injected observation
+  WintaDecisions decisions_;
 };
 
 }  // namespace winta::est

@@ -52,16 +52,18 @@ struct WintaOptions {
   // --- Heading update (Eq. 12) ---
   double sigma0_rad_per_m = 0.2;        // sigma_0 of Eq. 12: sigma_psi = sigma_0 * Delta P [rad/m]. Default 0.2 (1 cm -> 0.11 deg).
   double sigma_psi_min_rad = 0.001;     // floor of sigma_psi so that Delta P ~ 0 never gives a zero variance [rad]. Default 0.001.
-  bool geometric_sigma_floor = true;    // also floor sigma_psi at the weighted-LS yaw sigma of the window geometry. Default true.
+  bool geometric_sigma_floor = false;   // also floor sigma_psi at the weighted-LS yaw sigma of the window geometry.
+                                        // Default false (paper); winta_gil_consistent sets it (WintaConsistency).
   double injection_weight = 1.0;        // w in (0, 1]: injected information scaled by w, sigma = sigma_psi/sqrt(w);
                                         // 0.5 = `half_weight` ablation. Default 1.0.
   // The window re-uses GNSS epochs the EKF has already fused, so the window yaw and the filter yaw
-  // are correlated (math.md, "Re-used GNSS information"). Paper behaviour (independent Eq. 12
-  // observation, always injected): discount_reused_gnss = false, informative_sigma_ratio = 0.
-  bool discount_reused_gnss = true;     // inject only the information the filter lacks: 1/s'^2 = 1/s^2 - 1/P_yaw
-                                        // (shared part assumed maximal); never inject when s >= sqrt(P_yaw). Default true.
-  double informative_sigma_ratio = 0.8; // inject only when sigma (after the weight) <= this * the filter's yaw sigma;
-                                        // 0 = no gate [-]. Default 0.8.
+  // are correlated (math.md, "Re-used GNSS information"). The paper injects an independent Eq. 12
+  // observation, always: both off here (winta_gil and its ablations); winta_gil_consistent turns
+  // them on from EstimatorOptions::winta_consistent, the one place they are configured.
+  bool discount_reused_gnss = false;    // inject only the information the filter lacks: 1/s'^2 = 1/s^2 - 1/P_yaw
+                                        // (shared part assumed maximal); never inject when s >= sqrt(P_yaw). Default false.
+  double informative_sigma_ratio = 0.0; // inject only when sigma (after the weight) <= this * the filter's yaw sigma;
+                                        // 0 = no gate [-]. Default 0.
 
   // --- Logging ---
   std::string method = "winta_gil";     // method name written into every Event (set by the runner for ablations).

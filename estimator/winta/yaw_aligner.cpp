@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/rotation.h"
 
@@ -165,6 +166,22 @@ AlignmentResult align_window(const std::vector<AlignPoint>& points, int max_iter
   AlignmentResult ce = align_ceres(points, cf.yaw_rad, cf.t_n_m, max_iterations);
   if (!ce.ok || ce.cost > cf.cost * (1.0 + 1e-9) + 1e-15) return cf;  // never worse than the start
   return ce;
+}
+
+double yaw_crb_sigma_rad(const std::vector<AlignPoint>& points) {
+  double wsum = 0.0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const AlignPoint& p : points) {
+    if (!(p.sigma_m > 0.0)) return std::numeric_limits<double>::infinity();
+    const double w = 1.0 / (p.sigma_m * p.sigma_m);
+    centroid += w * p.p_l_m.head<2>();
+    wsum += w;
+  }
+  if (!(wsum > 0.0)) return std::numeric_limits<double>::infinity();
+  centroid /= wsum;
+  double info = 0.0;
+  for (const AlignPoint& p : points) info += (p.p_l_m.head<2>() - centroid).squaredNorm() / (p.sigma_m * p.sigma_m);
+  return info > 0.0 ? 1.0 / std::sqrt(info) : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace winta::est

@@ -46,4 +46,11 @@ AlignmentResult align_window(const std::vector<AlignPoint>& points, int max_iter
 // residual_rms_*, cost, pairs and yaw_sigma_pred_rad fields of r.
 void fill_alignment_statistics(const std::vector<AlignPoint>& points, AlignmentResult& r);
 
+// Cramer-Rao lower bound of the yaw 1-sigma for the window's geometry: with independent,
+// isotropic horizontal errors sigma_k per pair, the Fisher information of psi after the
+// translation is marginalised is I = sum_k |a_k,h - a_bar_h|^2 / sigma_k^2, a_bar the
+// 1/sigma^2-weighted centroid (estimator/docs/math.md, "Cramer-Rao bound of a window").
+// +inf when the points have no spread or a sigma is not positive.
+double yaw_crb_sigma_rad(const std::vector<AlignPoint>& points);
+
 }  // namespace winta::est

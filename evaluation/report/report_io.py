@@ -9,9 +9,9 @@ import numpy as np
 DISPLAY = {
     "lio_only": "Fast-LIO", "gnss_ins": "KF-GINS", "baseline": "Baseline", "winta_gil": "WinTA-GIL",
     "gnss_only": "RTKLIB", "no_imu_comp": "No IMU Comp.", "no_quality_filter": "No GNSS QF",
-    "half_weight": "Half weight",
+    "half_weight": "Half weight", "winta_gil_consistent": "WinTA-GIL (consistent)",
 }
-ORDER = ["winta_gil", "baseline", "gnss_ins", "lio_only", "gnss_only", "no_imu_comp", "no_quality_filter",
+ORDER = ["winta_gil", "winta_gil_consistent", "baseline", "gnss_ins", "lio_only", "gnss_only", "no_imu_comp", "no_quality_filter",
          "half_weight"]
 STATUS_COLORS = {"fix": "lime", "float": "gold", "dgps": "cyan", "single": "red",
                  "none": "black"}

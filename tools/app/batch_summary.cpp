@@ -27,14 +27,14 @@ json write_batch_summary(const std::string& dir, const std::string& scenario_nam
 void print_summary_table(std::ostream& os, const json& summary) {
   const char* metrics[] = {"heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "recovery_heading_rmse_deg"};
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-18s", "method");
+  std::snprintf(buf, sizeof buf, "%-21s", "method");
   os << buf;
   for (const char* m : metrics) os << (std::snprintf(buf, sizeof buf, " %27s", m), buf);
-  os << "  failed\n";
+  os << "  failed  diverged\n";
   const json& methods = summary.value("methods", json::object());
   for (const auto& name : est::method_names()) {
     if (!methods.contains(name)) continue;
-    os << (std::snprintf(buf, sizeof buf, "%-18s", name.c_str()), buf);
+    os << (std::snprintf(buf, sizeof buf, "%-21s", name.c_str()), buf);
     for (const char* m : metrics) {
       const json* st = methods[name].contains(m) ? &methods[name][m] : nullptr;
       if (!st || !(*st)["mean"].is_number()) {
@@ -47,9 +47,12 @@ void print_summary_table(std::ostream& os, const json& summary) {
       os << buf;
     }
     const json& f = summary.value("failures", json::object());
-    os << "  " << (f.contains(name) ? f[name].dump() : "0") << "\n";
+    const json& d = summary.value("diverged", json::object());
+    os << "  " << (std::snprintf(buf, sizeof buf, "%6s  %8s", f.contains(name) ? f[name].dump().c_str() : "0",
+                                 d.contains(name) ? d[name].dump().c_str() : "0"), buf) << "\n";
   }
   if (summary.contains("runs")) os << "runs: " << summary["runs"].dump() << "\n";
+  os << "diverged: lost track beyond evaluation.divergence bounds and its own sigmas; those runs stay in the statistics\n";
 }
 
 }  // namespace winta::app

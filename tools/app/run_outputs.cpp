@@ -135,11 +135,11 @@ void print_run_table(std::ostream& os, const RunResult& run) {
   const char* cols[] = {"heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "recovery_heading_rmse_deg",
                         "convergence_time_s"};
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-18s %12s %12s %12s %12s %12s  %s\n", "method", "heading[deg]", "pos[m]",
+  std::snprintf(buf, sizeof buf, "%-21s %12s %12s %12s %12s %12s  %s\n", "method", "heading[deg]", "pos[m]",
                 "startup[deg]", "recov[deg]", "conv0.1[s]", "status");
   os << buf;
   for (const auto& m : run.methods) {
-    os << (std::snprintf(buf, sizeof buf, "%-18s", m.name.c_str()), buf);
+    os << (std::snprintf(buf, sizeof buf, "%-21s", m.name.c_str()), buf);
     for (const char* c : cols) {
       const auto it = m.metrics.values.find(c);
       if (it == m.metrics.values.end()) std::snprintf(buf, sizeof buf, " %12s", "-");

@@ -10,6 +10,7 @@
 #include "estimator/methods/method_id.h"
 #include "estimator/methods/run_method.h"
 #include "evaluation/gnss_outages.h"
+#include "evaluation/heading_observations.h"
 #include "evaluation/odometry_drift.h"
 #include "sim/gnss/gnss_generator.h"
 #include "sim/imu/imu_generator.h"
@@ -58,6 +59,25 @@ est::InitialHeading draw_heading_prior(const Scenario& s, RunResult& r) {
   h.sigma_rad = sigma;
   r.heading_prior_error_deg = wrap_pi(error_rad) * kRadToDeg;
   return h;
+}
+
+// What WinTA-GIL decided (counts per reason, zeros included) and how good its injections were.
+void add_winta_decision_metrics(const est::WintaDecisions& d, const RunResult& r, std::map<std::string, double>& v) {
+  v["winta_windows"] = d.windows;
+  v["winta_injections"] = d.injections;
+  int rejected = 0;
+  for (const auto& reason : est::winta_rejection_reasons()) {
+    const auto it = d.rejections.find(reason);
+    const int n = it == d.rejections.end() ? 0 : it->second;
+    v["winta_rejections_" + reason] = n;
+    rejected += n;
+  }
+  for (const auto& [reason, n] : d.rejections)  // a reason the list does not know still counts
+    if (!v.count("winta_rejections_" + reason)) { v["winta_rejections_" + reason] = n; rejected += n; }
+  v["winta_rejections"] = rejected;
+  std::vector<eval::HeadingObservationRecord> obs;
+  for (const auto& i : d.injected) obs.push_back({i.t_s, i.yaw_rad, i.sigma_rad, i.crb_sigma_rad});
+  eval::add_heading_observation_metrics(obs, r.drive.truth, r.eval_context, v);
 }
 
 }  // namespace
@@ -130,6 +150,7 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
       m.metrics.failed = true;
       m.metrics.failure_reason = m.result.failure_reason;
     }
+    if (m.result.winta) add_winta_decision_metrics(*m.result.winta, r, m.metrics.values);
     if (name == "lio_only" && !r.lio.empty()) {
       // The odometry's own health, so that runs.jsonl says when the LIO was degenerate and how
       // far it drifted (frame tied to the truth once, at its first output; evaluation/odometry_drift.h).

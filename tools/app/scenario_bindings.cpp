@@ -269,8 +269,20 @@ void bind_init(Binder& b, est::InitOptions& o) {
   b.field("static_gyro_max_rad_s", o.static_gyro_max_rad_s, kPos, "max mean gyro rate when static [rad/s]");
   b.field("static_accel_std_max_mps2", o.static_accel_std_max_mps2, kPos, "max std of |f| when static [m/s^2]");
   b.field("static_accel_dev_max_mps2", o.static_accel_dev_max_mps2, kPos, "max ||f|-g| when static [m/s^2]");
-  b.field("static_gnss_motion_m", o.static_gnss_motion_m, kPos, "GNSS displacement that ends the static start [m]");
+  b.field("static_noise_ratio", o.static_noise_ratio, kPos, "max per-axis sample std in a static window, in IMU white-noise sigmas [-]");
+  b.field("static_accel_noise_floor_mps2", o.static_accel_noise_floor_mps2, kPos, "floor of that accel std bound [m/s^2]");
+  b.field("static_gyro_noise_floor_rad_s", o.static_gyro_noise_floor_rad_s, kPos, "floor of that gyro std bound [rad/s]");
+  b.field("static_onset_sigma", o.static_onset_sigma, kPos, "sigmas from the static mean that start the motion (onset to the sample) [-]");
+  b.field("static_gnss_sigma_factor", o.static_gnss_sigma_factor, kPos, "GNSS displacement beyond this many combined sigmas shows motion [-]");
+  b.field("static_gnss_motion_floor_m", o.static_gnss_motion_floor_m, kNonNeg, "GNSS displacement always tolerated as static [m]");
   b.field("min_static_s", o.min_static_s, kNonNeg, "minimum static start used for levelling [s]");
+  b.field("moving_roll_pitch_sigma_deg", o.moving_roll_pitch_sigma_deg, kPos, "roll/pitch sigma of the in-motion alignment [deg]");
+  b.field("unlevelled_roll_pitch_sigma_deg", o.unlevelled_roll_pitch_sigma_deg, kPos, "roll/pitch sigma without any levelling [deg]");
+  b.field("moving_velocity_sigma_mps", o.moving_velocity_sigma_mps, kPos, "initial velocity sigma when starting in motion [m/s]");
+  b.field("alignment_max_gap_s", o.alignment_max_gap_s, kPos, "max gap between the 3 GNSS epochs of the in-motion alignment [s]");
+  b.field("heading_from_course", o.heading_from_course, "in motion, initial yaw from the GNSS course instead of the prior");
+  b.field("course_min_speed_mps", o.course_min_speed_mps, kNonNeg, "... above this speed [m/s]");
+  b.field("course_yaw_sigma_deg", o.course_yaw_sigma_deg, kPos, "... with this yaw sigma [deg]");
   b.field("init_gyro_bias", o.init_gyro_bias, "initialise the gyro bias from the static mean");
   b.choice("min_first_fix_status", o.min_first_fix_status, kStatusTable, "worst status for the initial position");
 }
@@ -300,10 +312,25 @@ void bind_winta(Binder& b, est::WintaOptions& o) {
   b.field("reliability_max_residual_m", o.reliability_max_residual_m, kPos, "max residual RMS Delta P [m]");
   b.field("sigma0_rad_per_m", o.sigma0_rad_per_m, kPos, "sigma_0 of Eq. 12 [rad/m]");
   b.field("sigma_psi_min_rad", o.sigma_psi_min_rad, kPos, "floor of sigma_psi [rad]");
-  b.field("geometric_sigma_floor", o.geometric_sigma_floor, "floor sigma_psi at the window-geometry yaw sigma");
   b.field("injection_weight", o.injection_weight, between(1e-3, 1.0), "information scale of the injected heading [-]");
-  b.field("discount_reused_gnss", o.discount_reused_gnss, "inject only the yaw information the EKF lacks (off = paper)");
+}
+
+const std::vector<std::pair<std::string, est::LioFusion>> kLioFusionTable = {
+    {"velocity", est::LioFusion::Velocity}, {"pose", est::LioFusion::Pose}};
+
+void bind_baseline(Binder& b, est::EstimatorOptions& o) {
+  b.choice("lio_fusion", o.lio_fusion, kLioFusionTable,
+           "how baseline and the WinTA-GIL methods fuse the LIO: velocity (body velocity, no l->n yaw needed) | "
+           "pose (LIO pose through an l->n transform anchored from the filter)");
+  b.field("anchor_yaw_sigma_rad", o.lio_pose.anchor_yaw_sigma_rad, kPos, "pose: anchor l->n once the filter's yaw sigma is below [rad]");
+  b.field("pose_position_sigma_floor_m", o.lio_pose.position_sigma_floor_m, kPos, "pose: per-axis LIO position sigma floor [m]");
+  b.field("pose_yaw_sigma_floor_rad", o.lio_pose.yaw_sigma_floor_rad, kPos, "pose: LIO yaw sigma floor [rad]");
+}
+
+void bind_winta_consistent(Binder& b, est::WintaConsistency& o) {
+  b.field("discount_reused_gnss", o.discount_reused_gnss, "inject only the yaw information the EKF lacks");
   b.field("informative_sigma_ratio", o.informative_sigma_ratio, kNonNeg, "inject only if sigma <= ratio * EKF yaw sigma, 0 = off");
+  b.field("geometric_sigma_floor", o.geometric_sigma_floor, "floor sigma_psi at the window-geometry yaw sigma");
 }
 
 void bind_lio(Binder& b, est::LioOptions& o) {
@@ -379,9 +406,18 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
   b.field("lio_skip_degenerate", o.lio_skip_degenerate, "skip degenerate LIO samples");
   b.field("course_min_speed_mps", o.course_min_speed_mps, kPos, "gnss_only: course used above this speed [m/s]");
   b.object("ekf", o.ekf, bind_ekf, "INS/EKF noise model and initial uncertainty");
-  b.object("init", o.init, bind_init, "initialization (static detection, levelling)");
-  b.object("winta", o.winta, bind_winta, "WinTA-GIL parameters (paper Eq. 1-12)");
+  b.object("init", o.init, bind_init, "initialization (static detection, levelling, in-motion alignment)");
+  b.object("winta", o.winta, bind_winta, "WinTA-GIL parameters (paper Eq. 1-12), all WinTA-GIL methods");
+  b.object("baseline", o, bind_baseline, "LIO fusion of the Baseline family (baseline, winta_gil and variants)");
+  b.object("winta_consistent", o.winta_consistent, bind_winta_consistent, "what winta_gil_consistent adds to the paper's method");
   b.object("lio", e.lio, bind_lio, "LiDAR-inertial odometry");
+}
+
+void bind_divergence(Binder& b, eval::DivergenceOptions& d) {
+  b.field("heading_bound_deg", d.heading_bound_deg, kPos, "heading error beyond which a method can count as diverged [deg]");
+  b.field("position_bound_m", d.position_bound_m, kPos, "position error beyond which a method can count as diverged [m]");
+  b.field("sigma_factor", d.sigma_factor, kPos, "... and beyond this many of its own sigmas [-]");
+  b.field("min_duration_s", d.min_duration_s, kNonNeg, "... for at least this long, after it first came within the bound [s]");
 }
 
 void bind_evaluation(Binder& b, EvaluationSection& e) {
@@ -389,6 +425,7 @@ void bind_evaluation(Binder& b, EvaluationSection& e) {
   b.field("recovery_window_s", e.metrics.recovery_window_s, kPos, "recovery window after GNSS returns [s]");
   b.field("divergence_position_m", e.metrics.divergence_position_m, kPos, "position error that marks divergence [m]");
   b.field("per_recovery_metrics", e.metrics.per_recovery_metrics, "emit recovery_<i>_* metrics");
+  b.object("divergence", e.metrics.divergence, bind_divergence, "when a method counts as diverged (lost track, overconfident)");
   b.choice("outage_min_status", e.outages.min_status, kStatusTable, "GNSS below this status counts as an outage");
   b.field("outage_min_duration_s", e.outages.min_duration_s, kNonNeg, "ignore shorter outages [s]");
 }

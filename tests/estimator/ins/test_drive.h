@@ -25,6 +25,7 @@ struct DriveProfile {
   double turn_period_s = 20.0;   // [s]
   double yaw0_rad = 0.3;         // initial yaw [rad]
   double roll0_rad = 0.0, pitch0_rad = 0.0;
+  double v0_mps = 0.0;           // initial forward speed (a start at speed) [m/s]
 };
 
 struct SyntheticDrive {
@@ -38,6 +39,7 @@ inline SyntheticDrive make_drive(const DriveProfile& d) {
   const LocalNedFrame frame(out.origin);
   NavState x;
   x.q_n_b = quat_from_euler(d.roll0_rad, d.pitch0_rad, d.yaw0_rad);
+  x.v_n_mps = x.q_n_b * Eigen::Vector3d(d.v0_mps, 0.0, 0.0);
   Strapdown ins(frame, x);
   out.truth.push_back(x);
   const double dt = 1.0 / d.rate_hz;

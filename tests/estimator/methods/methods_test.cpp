@@ -47,8 +47,9 @@ const NavState& truth_at(const test::SyntheticDrive& d, double t) {
 }
 
 TEST(Methods, NamesAreFixedAndRoundTrip) {
-  const std::vector<std::string> expect{"gnss_only", "lio_only", "gnss_ins", "baseline",
-                                        "winta_gil", "no_imu_comp", "no_quality_filter", "half_weight"};
+  const std::vector<std::string> expect{"gnss_only",   "lio_only",          "gnss_ins",    "baseline",
+                                        "winta_gil",   "winta_gil_consistent", "no_imu_comp", "no_quality_filter",
+                                        "half_weight"};
   EXPECT_EQ(method_names(), expect);
   for (const auto& n : expect) {
     const auto id = method_from_name(n);
@@ -214,10 +215,7 @@ TEST(Methods, PaperBehaviourInjectsTheStartupWindow) {
   // is injected into the EKF at least once and the heading stays converged
   Fixture f = make_fixture(true);
   f.input.heading_prior.yaw_rad += 0.5 * kDegToRad;
-  EstimatorOptions o;
-  o.winta.discount_reused_gnss = false;
-  o.winta.informative_sigma_ratio = 0.0;
-  const MethodResult r = run_method(MethodId::WintaGil, f.input, o);
+  const MethodResult r = run_method(MethodId::WintaGil, f.input, EstimatorOptions{});
   ASSERT_FALSE(r.failed) << r.failure_reason;
   int heading_updates = 0;
   for (const Event& ev : r.events) heading_updates += ev.kind == "heading_update";

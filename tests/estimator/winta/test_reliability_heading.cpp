@@ -77,10 +77,11 @@ TEST(HeadingUpdate, Eq12WithFloorsAndInjectionWeight) {
   EXPECT_DOUBLE_EQ(h.injected_rad, 0.01);
   h = heading_sigma(0.0, 0.0, o);  // Delta P = 0 (noise-free) never gives a zero sigma
   EXPECT_DOUBLE_EQ(h.sigma_psi_rad, 0.001);
-  h = heading_sigma(0.001, 0.004, o);  // geometric floor wins
-  EXPECT_DOUBLE_EQ(h.sigma_psi_rad, 0.004);
-  o.geometric_sigma_floor = false;
+  // the paper's Eq. 12 alone (the default): no geometric floor
   EXPECT_DOUBLE_EQ(heading_sigma(0.001, 0.004, o).sigma_psi_rad, 0.001);
+  o.geometric_sigma_floor = true;  // winta_gil_consistent: the geometric floor wins
+  EXPECT_DOUBLE_EQ(heading_sigma(0.001, 0.004, o).sigma_psi_rad, 0.004);
+  o.geometric_sigma_floor = false;
   o.injection_weight = 0.5;  // half_weight: information halved -> variance doubled
   EXPECT_NEAR(heading_sigma(0.05, 0.0, o).injected_rad, 0.01 * std::sqrt(2.0), 1e-15);
 }
@@ -98,7 +99,9 @@ namespace winta::est {
 
 // Re-used GNSS information (math.md): the surplus-information rule and the informativeness gate.
 TEST(HeadingUpdate, InjectsOnlyTheInformationTheFilterLacks) {
-  WintaOptions o;  // defaults: discount on, gate 0.8
+  WintaOptions o;  // winta_gil_consistent's additions (WintaConsistency defaults): discount on, gate 0.8
+  o.discount_reused_gnss = true;
+  o.informative_sigma_ratio = 0.8;
   const double s = 0.001, P_sigma = 0.002;
   InjectionDecision d = decide_injection(s, P_sigma, o);
   ASSERT_TRUE(d.inject);
@@ -116,8 +119,10 @@ TEST(HeadingUpdate, InjectsOnlyTheInformationTheFilterLacks) {
   d = decide_injection(1.1 * P_sigma, P_sigma, o);
   EXPECT_TRUE(d.inject);
   EXPECT_DOUBLE_EQ(d.sigma_rad, 1.1 * P_sigma);
+  // the paper's method (the WintaOptions defaults): always injected unchanged
+  EXPECT_DOUBLE_EQ(decide_injection(5.0 * P_sigma, P_sigma, WintaOptions{}).sigma_rad, 5.0 * P_sigma);
   // unknown filter sigma: as is
-  o = WintaOptions{};
+  o.discount_reused_gnss = true;
   d = decide_injection(s, 0.0, o);
   EXPECT_TRUE(d.inject);
   EXPECT_DOUBLE_EQ(d.sigma_rad, s);

@@ -156,3 +156,39 @@ TEST(YawAligner, UnobservableWithoutHorizontalSpread) {
 
 }  // namespace
 }  // namespace winta::est
+
+namespace winta::est {
+namespace {
+
+TEST(YawCrb, StraightLineClosedForm) {
+  // N equally spaced points (spacing d) on a line with isotropic sigma: I = sum (x_k - x_bar)^2 /
+  // sigma^2 = d^2 N (N^2 - 1) / 12 / sigma^2 (REFERENCE: sigma / (v sqrt(N(N^2-1)/12)) at 1 Hz)
+  for (int n : {3, 10, 20}) {
+    std::vector<AlignPoint> pts = make_points(n, 0.3, Eigen::Vector3d(1, 2, 3), 1.5, 0.0, 0.02, nullptr);
+    const double expected = 0.02 / (1.5 * std::sqrt(n * (n * n - 1.0) / 12.0));
+    EXPECT_NEAR(yaw_crb_sigma_rad(pts), expected, 1e-12 * expected) << n;
+  }
+  // no spread: unobservable
+  std::vector<AlignPoint> still = make_points(5, 0.3, Eigen::Vector3d::Zero(), 0.0, 0.0, 0.02, nullptr);
+  EXPECT_TRUE(std::isinf(yaw_crb_sigma_rad(still)));
+}
+
+TEST(YawCrb, MatchesTheMonteCarloSpreadOfTheOptimallyWeightedSolution) {
+  // with weights 1/sigma^2 the closed form is the ML estimator: its spread reaches the bound
+  Rng rng(5, RandomStream::Estimator);
+  const double sigma = 0.02;
+  double sum2 = 0.0;
+  const int runs = 2000;
+  double crb = 0.0;
+  for (int r = 0; r < runs; ++r) {
+    const auto pts = make_points(10, 0.7, Eigen::Vector3d(3, -1, 0), 1.0, 0.02, sigma, &rng);
+    crb = yaw_crb_sigma_rad(pts);
+    const AlignmentResult a = align_closed_form(pts);
+    sum2 += std::pow(wrap_pi(a.yaw_rad - 0.7), 2);
+  }
+  // sample std of 2000 draws: relative standard error ~ 1/sqrt(2*2000) = 1.6 %; 5 % is > 3 sigma
+  EXPECT_NEAR(std::sqrt(sum2 / runs) / crb, 1.0, 0.05);
+}
+
+}  // namespace
+}  // namespace winta::est
