@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "evaluation/summary.h"
+#include "evaluation/wilcoxon.h"
 
 namespace winta::eval {
 namespace {
@@ -24,6 +25,51 @@ std::string fmt(double x, int digits) {
 }
 }  // namespace
 
+std::string format_param_cell(const nlohmann::json& value, int digits) {
+  if (value.is_number()) return fmt(value.get<double>(), digits);
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump();
+}
+
+namespace {
+
+bool wanted(const SweepOptions& opts, const std::string& metric) {
+  return opts.metrics.empty() || std::find(opts.metrics.begin(), opts.metrics.end(), metric) != opts.metrics.end();
+}
+
+// Run-by-run differences a - b of every wanted metric that both methods report in some run.
+nlohmann::json paired_differences(const std::vector<RunRecord>& sorted, const std::string& a, const std::string& b,
+                                  const std::set<std::string>& metrics, const SweepOptions& opts) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const std::string& metric : metrics) {
+    const auto ca = metric_column(sorted, a, metric), cb = metric_column(sorted, b, metric);
+    std::vector<double> d;
+    for (std::size_t i = 0; i < ca.size(); ++i)
+      if (std::isfinite(ca[i]) && std::isfinite(cb[i])) d.push_back(ca[i] - cb[i]);
+    if (d.empty()) continue;
+    const SampleSummary s = summarize_sample(d, opts.bootstrap);
+    const PairedComparison c = compare_paired(ca, cb);
+    out[metric] = {{"mean_diff", num(s.mean)},      {"ci95", {num(s.ci95_lo), num(s.ci95_hi)}},
+                   {"median_diff", num(c.median_diff)}, {"wilcoxon_p", num(c.wilcoxon_p)},
+                   {"win_rate", num(c.win_rate)},    {"n", c.n}};
+  }
+  return out;
+}
+
+std::string pair_name(const std::pair<std::string, std::string>& p) { return p.first + "_vs_" + p.second; }
+
+nlohmann::json sobol_json(const std::vector<double>& y, const SaltelliLayout& layout, const SobolIndexOptions& o) {
+  const auto idx = sobol_indices(y, layout.n_base, layout.param_names.size(), o);
+  nlohmann::json mj = nlohmann::json::object();
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    mj[layout.param_names[k]] = {{"S1", num(idx[k].s1)}, {"S1_ci", {num(idx[k].s1_lo), num(idx[k].s1_hi)}},
+                                 {"ST", num(idx[k].st)}, {"ST_ci", {num(idx[k].st_lo), num(idx[k].st_hi)}}};
+  }
+  return mj;
+}
+
+}  // namespace
+
 nlohmann::json make_sweep_json(const std::vector<SweepPoint>& points, const SweepOptions& opts,
                                const std::optional<SaltelliLayout>& saltelli) {
   nlohmann::json out;
@@ -34,10 +80,8 @@ nlohmann::json make_sweep_json(const std::vector<SweepPoint>& points, const Swee
 
   SummaryOptions so;
   so.bootstrap = opts.bootstrap;
-  so.references.clear();  // no paired tests per point
+  so.references.clear();  // the sweep's own pairs below
   nlohmann::json pts = nlohmann::json::array();
-  // per-point means for the Sobol analysis: metric -> method -> values in point order
-  std::map<std::string, std::map<std::string, std::vector<double>>> means;
   std::set<std::string> all_methods;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const nlohmann::json s = summarize_batch(points[i].runs, so);
@@ -47,16 +91,26 @@ nlohmann::json make_sweep_json(const std::vector<SweepPoint>& points, const Swee
     pj["runs"] = points[i].runs.size();
     pj["failures"] = s["failures"];
     nlohmann::json methods = nlohmann::json::object();
-    for (const auto& [method, metrics] : s["methods"].items()) {
+    std::set<std::string> metrics;
+    for (const auto& [method, ms] : s["methods"].items()) {
       all_methods.insert(method);
       nlohmann::json mj = nlohmann::json::object();
-      for (const auto& [metric, summary] : metrics.items()) {
-        if (!opts.metrics.empty() && std::find(opts.metrics.begin(), opts.metrics.end(), metric) == opts.metrics.end()) continue;
+      for (const auto& [metric, summary] : ms.items()) {
+        if (!wanted(opts, metric)) continue;
         mj[metric] = summary;
+        metrics.insert(metric);
       }
       methods[method] = std::move(mj);
     }
     pj["methods"] = std::move(methods);
+    std::vector<RunRecord> sorted = points[i].runs;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const RunRecord& a, const RunRecord& b) { return a.run < b.run; });
+    nlohmann::json paired = nlohmann::json::object();
+    for (const auto& pr : opts.pairs) {
+      if (!pj["methods"].contains(pr.first) || !pj["methods"].contains(pr.second)) continue;
+      paired[pair_name(pr)] = paired_differences(sorted, pr.first, pr.second, metrics, opts);
+    }
+    pj["paired"] = std::move(paired);
     pts.push_back(std::move(pj));
   }
   out["points"] = pts;
@@ -70,25 +124,29 @@ nlohmann::json make_sweep_json(const std::vector<SweepPoint>& points, const Swee
     }
     std::set<std::string> metrics;
     for (const auto& p : pts) for (const auto& [m, mj] : p["methods"].items()) for (const auto& kv : mj.items()) metrics.insert(kv.key());
-    nlohmann::json sobol = nlohmann::json::object();
+    auto value_at = [](const nlohmann::json& node, const std::string& a, const std::string& b, const char* field) {
+      return node.contains(a) && node[a].contains(b) && node[a][b][field].is_number() ? node[a][b][field].get<double>()
+                                                                                       : kNaN;
+    };
+    nlohmann::json sobol = nlohmann::json::object(), sobol_paired = nlohmann::json::object();
     for (const std::string& metric : metrics) {
       for (const std::string& method : all_methods) {
         std::vector<double> y;
+        for (const auto& p : pts) y.push_back(value_at(p["methods"], method, metric, "mean"));
+        sobol[metric][method] = sobol_json(y, *saltelli, opts.sobol);
+      }
+      for (const auto& pr : opts.pairs) {
+        std::vector<double> y;
+        bool any = false;
         for (const auto& p : pts) {
-          const auto& m = p["methods"];
-          y.push_back(m.contains(method) && m[method].contains(metric) && m[method][metric]["mean"].is_number()
-                          ? m[method][metric]["mean"].get<double>() : kNaN);
+          y.push_back(value_at(p["paired"], pair_name(pr), metric, "mean_diff"));
+          any = any || std::isfinite(y.back());
         }
-        const auto idx = sobol_indices(y, saltelli->n_base, d, opts.sobol);
-        nlohmann::json mj = nlohmann::json::object();
-        for (std::size_t k = 0; k < d; ++k) {
-          mj[saltelli->param_names[k]] = {{"S1", num(idx[k].s1)}, {"S1_ci", {num(idx[k].s1_lo), num(idx[k].s1_hi)}},
-                                          {"ST", num(idx[k].st)}, {"ST_ci", {num(idx[k].st_lo), num(idx[k].st_hi)}}};
-        }
-        sobol[metric][method] = std::move(mj);
+        if (any) sobol_paired[metric][pair_name(pr)] = sobol_json(y, *saltelli, opts.sobol);
       }
     }
     out["sobol"] = std::move(sobol);
+    out["sobol_paired"] = std::move(sobol_paired);
   }
   return out;
 }
@@ -106,7 +164,7 @@ std::string sweep_table_markdown(const nlohmann::json& sweep, const std::string&
     out << "| " << p["index"].get<std::size_t>() << " |";
     for (const auto& name : params) {
       const std::string n = name.get<std::string>();
-      out << ' ' << (p["params"].contains(n) ? fmt(p["params"][n].get<double>(), digits) : "--") << " |";
+      out << ' ' << (p["params"].contains(n) ? format_param_cell(p["params"][n], digits) : "--") << " |";
     }
     const auto& m = p["methods"];
     if (m.contains(method) && m[method].contains(metric)) {
@@ -133,8 +191,38 @@ std::string sweep_markdown(const nlohmann::json& sweep, const std::string& metho
   for (const std::string& metric : metrics) {
     out << "### " << metric << " (" << method << ")\n\n" << sweep_table_markdown(sweep, method, metric, digits) << '\n';
   }
-  if (!sweep.contains("sobol")) return out.str();
   auto g = [&](const nlohmann::json& v) { return v.is_number() ? fmt(v.get<double>(), digits) : std::string("--"); };
+  // paired differences method - other, per point (only the pairs that start with `method`)
+  std::set<std::string> pairs;
+  for (const auto& p : sweep.at("points"))
+    if (p.contains("paired"))
+      for (const auto& kv : p.at("paired").items())
+        if (kv.key().rfind(method + "_vs_", 0) == 0) pairs.insert(kv.key());
+  const auto& params = sweep.at("params");
+  for (const std::string& pair : pairs) {
+    for (const std::string& metric : metrics) {
+      std::ostringstream rows;
+      for (const auto& p : sweep.at("points")) {
+        if (!p.at("paired").contains(pair) || !p.at("paired").at(pair).contains(metric)) continue;
+        const auto& d = p.at("paired").at(pair).at(metric);
+        rows << "| " << p["index"].get<std::size_t>() << " |";
+        for (const auto& name : params) {
+          const std::string n = name.get<std::string>();
+          rows << ' ' << (p["params"].contains(n) ? format_param_cell(p["params"][n], digits) : "--") << " |";
+        }
+        rows << ' ' << g(d.at("mean_diff")) << " | [" << g(d.at("ci95")[0]) << ", " << g(d.at("ci95")[1]) << "] | "
+             << g(d.at("median_diff")) << " | " << g(d.at("wilcoxon_p")) << " | " << g(d.at("win_rate")) << " | "
+             << d.at("n").get<std::size_t>() << " |\n";
+      }
+      if (rows.str().empty()) continue;
+      out << "### " << metric << ": " << pair << " (paired, run by run)\n\n| # |";
+      for (const auto& name : params) out << ' ' << name.get<std::string>() << " |";
+      out << " mean diff | 95 % CI | median diff | Wilcoxon p | win rate | n |\n|---|";
+      for (std::size_t i = 0; i < params.size(); ++i) out << "---|";
+      out << "---|---|---|---|---|---|\n" << rows.str() << '\n';
+    }
+  }
+  if (!sweep.contains("sobol")) return out.str();
   for (const auto& [metric, per_method] : sweep.at("sobol").items()) {
     if (!per_method.contains(method)) continue;
     out << "### Sobol indices of " << metric << " (" << method << ")\n\n| parameter | S1 | S1 95 % CI | ST | ST 95 % CI |\n"

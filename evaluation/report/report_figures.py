@@ -1,4 +1,5 @@
 """Figures of report.py (matplotlib, Agg backend set by report.py before import)."""
+import json
 import math
 import os
 import warnings
@@ -131,6 +132,26 @@ def fig_distributions(runs, figdir, made):
         save(fig, figdir, "dist_" + metric, made)
 
 
+def is_num(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def levels_of(points, prm):
+    """The values of one parameter in plot order: sorted numbers, else strings/booleans in sweep order."""
+    vals = [p["params"][prm] for p in points if prm in p["params"]]
+    if all(is_num(v) for v in vals):
+        return sorted(set(vals))
+    out = []
+    for v in vals:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def label_of(v):
+    return "%g" % v if is_num(v) else str(v).lower() if isinstance(v, bool) else str(v)
+
+
 def fig_sweep(sweep, figdir, made, method="winta_gil"):
     params = sweep.get("params", [])
     points = sweep.get("points", [])
@@ -149,8 +170,12 @@ def fig_sweep(sweep, figdir, made, method="winta_gil"):
         for k in metrics:
             if len(params) == 1:
                 fig, ax = plt.subplots(figsize=(7, 4))
+                lv = levels_of(points, params[0])
+                numeric = all(is_num(v) for v in lv)
                 for m in methods:
-                    xs = np.array([p["params"].get(params[0], np.nan) for p in points])
+                    xs = np.array([(p["params"].get(params[0], np.nan) if numeric else
+                                    lv.index(p["params"][params[0]]) if params[0] in p["params"] else np.nan)
+                                   for p in points], dtype=float)
                     ys = np.array([mean_of(p, m, k) for p in points])
                     lo = np.array([(p["methods"].get(m, {}).get(k, {}).get("ci95") or [None, None])[0] for p in points],
                                   dtype=float)
@@ -159,6 +184,8 @@ def fig_sweep(sweep, figdir, made, method="winta_gil"):
                     o = np.argsort(xs)
                     line, = ax.plot(xs[o], ys[o], marker="o", label=name(m))
                     ax.fill_between(xs[o], lo[o], hi[o], color=line.get_color(), alpha=0.2, lw=0)
+                if not numeric:
+                    ax.set_xticks(range(len(lv)), [label_of(v) for v in lv])
                 ax.set_xlabel(params[0])
                 ax.set_ylabel(k + " (mean, 95 % CI)")
                 ax.grid(alpha=0.3)
@@ -166,16 +193,16 @@ def fig_sweep(sweep, figdir, made, method="winta_gil"):
                 save(fig, figdir, "sweep_" + k, made)
             else:
                 a, b = params[0], params[1]
-                xa = sorted({p["params"].get(a) for p in points if a in p["params"]})
-                xb = sorted({p["params"].get(b) for p in points if b in p["params"]})
+                xa = levels_of(points, a)
+                xb = levels_of(points, b)
                 z = np.full((len(xb), len(xa)), np.nan)
                 for p in points:
                     if a in p["params"] and b in p["params"]:
                         z[xb.index(p["params"][b]), xa.index(p["params"][a])] = mean_of(p, method, k)
                 fig, ax = plt.subplots(figsize=(6, 5))
                 im = ax.imshow(z, origin="lower", aspect="auto", cmap="viridis")
-                ax.set_xticks(range(len(xa)), ["%g" % v for v in xa], rotation=45)
-                ax.set_yticks(range(len(xb)), ["%g" % v for v in xb])
+                ax.set_xticks(range(len(xa)), [label_of(v) for v in xa], rotation=45)
+                ax.set_yticks(range(len(xb)), [label_of(v) for v in xb])
                 ax.set_xlabel(a)
                 ax.set_ylabel(b)
                 for i in range(len(xb)):
@@ -190,7 +217,7 @@ def fig_sweep(sweep, figdir, made, method="winta_gil"):
                 groups = {}
                 for p in points:
                     if prm in p["params"]:
-                        groups.setdefault(p["params"][prm], []).append(mean_of(p, method, k))
+                        groups.setdefault(json.dumps(p["params"][prm]), []).append(mean_of(p, method, k))
                 means = [np.nanmean(v) for v in groups.values() if np.isfinite(v).any()]
                 if means:
                     spans.append((prm, min(means), max(means)))

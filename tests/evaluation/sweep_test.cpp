@@ -24,6 +24,9 @@ std::vector<RunRecord> batch_at(double value, std::size_t runs) {
 TEST(Sweep, GridTable) {
   std::vector<SweepPoint> pts;
   for (double v : {1.0, 2.0}) pts.push_back({{{"gnss.sigma_m", v}}, batch_at(v, 5)});
+  // a second method 0.5 worse in every run, plus noise that cancels in the pairing
+  for (auto& p : pts)
+    for (auto& r : p.runs) r.methods["baseline"]["heading_rmse_deg"] = r.methods["winta_gil"]["heading_rmse_deg"] + 0.5;
   SweepOptions o;
   o.bootstrap.resamples = 200;
   const nlohmann::json j = make_sweep_json(pts, o);
@@ -34,6 +37,27 @@ TEST(Sweep, GridTable) {
   const std::string md = sweep_table_markdown(j, "winta_gil", "heading_rmse_deg");
   EXPECT_NE(md.find("| gnss.sigma_m |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 | 2 | 2.02 |"), std::string::npos) << md;
+  // paired differences run by run: exactly -0.5 in every run at every point
+  const auto& d = j["points"][1]["paired"]["winta_gil_vs_baseline"]["heading_rmse_deg"];
+  EXPECT_NEAR(d["mean_diff"].get<double>(), -0.5, 1e-12);
+  EXPECT_NEAR(d["ci95"][0].get<double>(), -0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(d["win_rate"].get<double>(), 1.0);
+  EXPECT_EQ(d["n"].get<std::size_t>(), 5u);
+  EXPECT_LT(d["wilcoxon_p"].get<double>(), 0.1);  // exact: 2 / 2^5
+  EXPECT_FALSE(j["points"][1]["paired"].contains("winta_gil_consistent_vs_baseline"));  // absent method: skipped
+  EXPECT_NE(sweep_markdown(j).find("heading_rmse_deg: winta_gil_vs_baseline (paired"), std::string::npos);
+}
+
+TEST(Sweep, StringAndBooleanParamsInTables) {
+  std::vector<SweepPoint> pts;
+  pts.push_back({{{"imu.preset", "hg4930"}, {"estimator.winta.discount_reused_gnss", true}}, batch_at(1.0, 3)});
+  pts.push_back({{{"imu.preset", "bmi088"}, {"estimator.winta.discount_reused_gnss", false}}, batch_at(2.0, 3)});
+  SweepOptions o;
+  o.bootstrap.resamples = 50;
+  const nlohmann::json j = make_sweep_json(pts, o);
+  EXPECT_EQ(j["points"][1]["params"]["imu.preset"], "bmi088");
+  const std::string md = sweep_table_markdown(j, "winta_gil", "heading_rmse_deg");
+  EXPECT_NE(md.find("| 1 | false | bmi088 | 2.01 |"), std::string::npos) << md;
 }
 
 TEST(Sweep, SobolIndicesFromSaltelliDesign) {
@@ -41,7 +65,10 @@ TEST(Sweep, SobolIndicesFromSaltelliDesign) {
   const std::size_t n = 256;
   const SaltelliDesign d = make_saltelli_design(n, 2, DesignKind::Sobol, 3);
   std::vector<SweepPoint> pts;
-  for (const auto& u : d.points) pts.push_back({{{"a", u[0]}, {"b", u[1]}}, batch_at(2.0 * u[0] + u[1], 3)});
+  for (const auto& u : d.points) {
+    pts.push_back({{{"a", u[0]}, {"b", u[1]}}, batch_at(2.0 * u[0] + u[1], 3)});
+    for (auto& r : pts.back().runs) r.methods["baseline"]["heading_rmse_deg"] = 4.0 * u[1];  // diff = 2 u1 - 3 u2
+  }
   SweepOptions o;
   o.bootstrap.resamples = 50;
   o.sobol.bootstrap_resamples = 100;
@@ -50,7 +77,8 @@ TEST(Sweep, SobolIndicesFromSaltelliDesign) {
   const auto& s = j["sobol"]["heading_rmse_deg"]["winta_gil"];
   // wiring: identical to sobol_indices() on the per-point means
   std::vector<double> y;
-  for (const auto& p : pts) y.push_back(p.runs.size() ? 2.0 * p.params.at("a") + p.params.at("b") + 0.01 : 0.0);
+  for (const auto& p : pts)
+    y.push_back(p.runs.size() ? 2.0 * p.params.at("a").get<double>() + p.params.at("b").get<double>() + 0.01 : 0.0);
   const auto direct = sobol_indices(y, n, 2, o.sobol);
   EXPECT_NEAR(s["a"]["S1"].get<double>(), direct[0].s1, 1e-9);
   EXPECT_NEAR(s["b"]["ST"].get<double>(), direct[1].st, 1e-9);
@@ -58,6 +86,12 @@ TEST(Sweep, SobolIndicesFromSaltelliDesign) {
   EXPECT_NEAR(s["a"]["S1"].get<double>(), 0.8, 0.05);
   EXPECT_NEAR(s["b"]["ST"].get<double>(), 0.2, 0.05);
   EXPECT_EQ(s["a"]["S1_ci"].size(), 2u);
+  EXPECT_LT(s["a"]["S1_ci"][0].get<double>(), s["a"]["S1"].get<double>());
+  EXPECT_GT(s["a"]["S1_ci"][1].get<double>(), s["a"]["S1"].get<double>());
+  // Sobol indices of the paired difference 2 u1 - 3 u2 (+ const): S = 4/13, 9/13
+  const auto& sp = j["sobol_paired"]["heading_rmse_deg"]["winta_gil_vs_baseline"];
+  EXPECT_NEAR(sp["a"]["S1"].get<double>(), 4.0 / 13.0, 0.05);
+  EXPECT_NEAR(sp["b"]["ST"].get<double>(), 9.0 / 13.0, 0.05);
   EXPECT_THROW(make_sweep_json(pts, o, SaltelliLayout{n + 1, {"a", "b"}}), std::runtime_error);
   const std::string md = sweep_markdown(j);
   EXPECT_NE(md.find("### Sobol indices of heading_rmse_deg (winta_gil)"), std::string::npos) << md;
@@ -73,18 +107,36 @@ namespace winta::eval {
 namespace {
 
 TEST(SweepDesign, ParseValuesAndRanges) {
-  EXPECT_EQ(parse_param_values("1,2.5,4"), (std::vector<double>{1, 2.5, 4}));
-  EXPECT_EQ(parse_param_values("0:1:0.25"), (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));
+  using J = std::vector<nlohmann::json>;
+  EXPECT_EQ(parse_param_values("1,2.5,4"), (J{1, 2.5, 4}));
+  EXPECT_EQ(parse_param_values("0:1:0.25"), (J{0.0, 0.25, 0.5, 0.75, 1.0}));
   const auto v = parse_param_values("0:1:0.1");  // 1.0 kept despite rounding of 10 * 0.1
   ASSERT_EQ(v.size(), 11u);
-  EXPECT_NEAR(v.back(), 1.0, 1e-12);
-  EXPECT_THROW(parse_param_values("1,x"), std::runtime_error);
+  EXPECT_NEAR(v.back().get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(parse_param_values("adis16465,hg4930,bmi088"), (J{"adis16465", "hg4930", "bmi088"}));
+  EXPECT_EQ(parse_param_values("true,false"), (J{true, false}));
+  EXPECT_EQ(parse_param_values("os1-64"), (J{"os1-64"}));
+  EXPECT_EQ(parse_param_values("\"true\",x"), (J{"true", "x"}));  // quoted: the string, not the boolean
+  EXPECT_THROW(parse_param_values("1,x"), std::runtime_error);      // number among strings: a typo
+  EXPECT_THROW(parse_param_values("true,hg4930"), std::runtime_error);
+  EXPECT_THROW(parse_param_values("1,,2"), std::runtime_error);
   EXPECT_THROW(parse_param_values("1:0:0.1"), std::runtime_error);
   EXPECT_THROW(parse_param_values("0:1"), std::runtime_error);
   const ParamRange r = parse_param_range("imu.scale", "0.5:2");
   EXPECT_EQ(r.lo, 0.5);
   EXPECT_EQ(r.hi, 2.0);
   EXPECT_THROW(parse_param_range("x", "2:1"), std::runtime_error);
+  const ParamRange lv = parse_param_range("imu.preset", "hg4930,bmi088,adis16465");
+  EXPECT_EQ(lv.levels.size(), 3u);
+  EXPECT_EQ(value_at_unit(lv, 0.0), "hg4930");
+  EXPECT_EQ(value_at_unit(lv, 0.5), "bmi088");
+  EXPECT_EQ(value_at_unit(lv, 1.0), "adis16465");
+  ParamRange in = parse_param_range("n", "3:20");
+  in.integer = true;
+  EXPECT_EQ(value_at_unit(in, 0.0), 3);
+  EXPECT_EQ(value_at_unit(in, 0.999), 20);
+  EXPECT_EQ(value_at_unit(in, 1.0), 20);
+  EXPECT_TRUE(value_at_unit(in, 0.5).is_number_integer());
 }
 
 TEST(SweepDesign, GridIsCartesianFirstSlowest) {
@@ -107,7 +159,7 @@ TEST(SweepDesign, SampledPointsFormASaltelliDesignInRange) {
     EXPECT_LE(p.at("b"), 0.0);
   }
   // AB_1 row r = A row r with a taken from B row r
-  EXPECT_EQ(s.points[50].at("a"), s.points[25].at("a"));
+  EXPECT_EQ(s.points[50].at("a"), s.points[25].at("a"));  // (AB_1 row 0 = point 50, B row 0 = point 25)
   EXPECT_EQ(s.points[50].at("b"), s.points[0].at("b"));
 }
 

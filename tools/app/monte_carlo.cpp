@@ -1,5 +1,6 @@
 #include "app/monte_carlo.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/random.h"
@@ -28,9 +29,28 @@ std::vector<SetOverride> draw_run_overrides(const Scenario& base, std::uint64_t 
   return out;
 }
 
-Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_seed) {
-  const auto overrides = draw_run_overrides(base, run_seed);
+bool replaces_draw(const std::string& fixed, const std::string& drawn) {
+  return drawn == fixed || drawn.rfind(fixed + "/", 0) == 0;
+}
+
+Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_seed,
+                          const std::vector<SetOverride>& fixed) {
+  auto overrides = draw_run_overrides(base, run_seed);
+  overrides.erase(std::remove_if(overrides.begin(), overrides.end(),
+                                 [&](const SetOverride& o) {
+                                   for (const auto& f : fixed)
+                                     if (replaces_draw(f.pointer, o.pointer)) return true;
+                                   return false;
+                                 }),
+                  overrides.end());
   if (overrides.empty()) return base;
+  // a draw of an object that holds a fixed key (e.g. all of gnss.outages) must not undo it
+  for (const auto& f : fixed)
+    for (const auto& o : overrides)
+      if (f.pointer.rfind(o.pointer + "/", 0) == 0) {
+        overrides.push_back(f);
+        break;
+      }
   ScenarioDocument d = apply_overrides(doc, overrides);
   d.resolved.erase("monte_carlo");  // the draws are done; do not re-validate the ranges per run
   Scenario s = parse_scenario(d, /*check_route_in_world=*/false);

@@ -16,6 +16,14 @@ std::vector<SetOverride> draw_run_overrides(const Scenario& base, std::uint64_t 
 
 // The scenario of one run: `base` itself when nothing is varied, else the document with the
 // drawn overrides applied and re-parsed (without the route-in-world check, done on load).
-Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_seed);
+// `fixed` (a sweep point's values, already applied to `doc`) replace the draws of the keys they
+// set: those draws are still made, so the stream, and with it every other key's draw, is the
+// same as without `fixed` (common random numbers across sweep points), but they are not applied;
+// a draw of an enclosing object is applied and the fixed values are put back over it.
+Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_seed,
+                          const std::vector<SetOverride>& fixed = {});
+
+// Whether override pointer `fixed` replaces a draw at `drawn` (same key or a key inside it).
+bool replaces_draw(const std::string& fixed, const std::string& drawn);
 
 }  // namespace winta::app

@@ -1,5 +1,7 @@
 #include "app/sweep.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 
 #include "app/batch.h"
 #include "app/batch_summary.h"
+#include "app/binder.h"
 #include "app/monte_carlo.h"
 #include "app/run_pipeline.h"
 #include "app/scenario_error.h"
@@ -36,6 +39,34 @@ std::string point_label(const eval::ParamPoint& p) {
   return s;
 }
 
+// Key reference pointer of a --param key: array indices become "N" (/gnss/outages/N/duration_s).
+std::string reference_pointer(const std::string& pointer) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < pointer.size()) {
+    const std::size_t j = pointer.find('/', i + 1);
+    const std::string part = pointer.substr(i + 1, j == std::string::npos ? std::string::npos : j - i - 1);
+    const bool index = !part.empty() && std::all_of(part.begin(), part.end(), [](unsigned char c) { return std::isdigit(c); });
+    out += "/" + (index ? std::string("N") : part);
+    if (j == std::string::npos) break;
+    i = j;
+  }
+  return out;
+}
+
+bool is_integer_key(const std::string& key) {
+  static const std::vector<KeyDoc> reference = scenario_key_reference();
+  std::string pointer;
+  try {
+    pointer = reference_pointer(parse_set_override(key + "=0").pointer);
+  } catch (const std::exception&) {
+    return false;  // an unparsable key is reported when the points are validated
+  }
+  for (const auto& k : reference)
+    if (k.pointer == pointer) return k.type == "integer";
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::string> SweepSpec::validate() const {
@@ -60,7 +91,10 @@ SweepPlan make_sweep_plan(const SweepSpec& spec) {
     plan.param_names.push_back(key);
     try {
       if (spec.sample.empty()) grid.push_back({key, eval::parse_param_values(text)});
-      else ranges.push_back(eval::parse_param_range(key, text));
+      else {
+        ranges.push_back(eval::parse_param_range(key, text));
+        ranges.back().integer = ranges.back().levels.empty() && is_integer_key(key);
+      }
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument("--param " + arg + ": " + e.what());
     }
@@ -87,9 +121,35 @@ std::string format_param_value(double value) {
   return json(value).dump();  // shortest round-trip
 }
 
+std::string format_param_value(const json& value) {
+  if (value.is_number()) return format_param_value(value.get<double>());
+  if (value.is_string()) {
+    const std::string& s = value.get_ref<const std::string&>();
+    const json as_literal = json::parse(s, nullptr, /*allow_exceptions=*/false);
+    return as_literal.is_discarded() ? s : value.dump();
+  }
+  return value.dump();
+}
+
 std::vector<SetOverride> point_overrides(const eval::ParamPoint& point) {
   std::vector<SetOverride> out;
   for (const auto& [key, value] : point) out.push_back(parse_set_override(key + "=" + format_param_value(value)));
+  return out;
+}
+
+std::vector<std::string> replaced_draw_keys(const std::vector<SweepPointScenario>& points) {
+  std::vector<std::string> keys;
+  for (const auto& p : points)
+    for (const auto& k : p.replaced_draws)
+      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  return keys;
+}
+
+std::string replaced_draws_note(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys)
+    out += "note: the sweep value of " + k + " replaces its monte_carlo.vary draw at every point (the other draws "
+           "and the run seeds are the same at every point)\n";
   return out;
 }
 
@@ -101,14 +161,15 @@ std::vector<SweepPointScenario> resolve_sweep_points(const ScenarioDocument& doc
       const auto overrides = point_overrides(plan.points[k]);
       ScenarioDocument d = apply_overrides(doc, overrides);
       Scenario s = parse_scenario(d);
-      // A swept key that monte_carlo.vary also draws would be overwritten in every run: the
-      // sweep would silently measure nothing.
-      for (const auto& o : overrides)
-        for (const auto& v : s.monte_carlo.parsed_vary)
-          if (v.pointer == o.pointer || v.pointer.rfind(o.pointer + "/", 0) == 0)
-            throw std::invalid_argument("--param " + o.text + ": expected a key that monte_carlo.vary does not draw, found \"" +
-                                        v.key + "\" in monte_carlo.vary (remove it from monte_carlo.vary)");
-      out.push_back({std::move(d), std::move(s)});
+      // A swept key that monte_carlo.vary draws keeps the sweep's value in every run
+      // (scenario_for_run); without that the draw would overwrite it and the sweep would
+      // silently measure nothing.
+      std::vector<std::string> replaced;
+      for (const auto& v : s.monte_carlo.parsed_vary)
+        for (const auto& o : overrides)
+          if (replaces_draw(o.pointer, v.pointer) && std::find(replaced.begin(), replaced.end(), v.key) == replaced.end())
+            replaced.push_back(v.key);
+      out.push_back({std::move(d), std::move(s), overrides, std::move(replaced)});
     } catch (const ScenarioError& e) {
       throw std::invalid_argument("sweep point " + std::to_string(k) + " (" + point_label(plan.points[k]) +
                                   "): " + e.what());
@@ -142,7 +203,7 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
     const json batch = {{"scenario", base.name}, {"runs", opt.runs}, {"master_seed", opt.master_seed},
                         {"shard", {0, 1}}, {"resolved", scenario_to_json(base)}};
     io::write_file_atomic(dir + "/batch.json", batch.dump(2) + "\n");
-    io::write_file_atomic(dir + "/point.json", json{{"index", k}, {"params", plan.points[k]}}.dump(2) + "\n");
+    io::write_file_atomic(dir + "/point.json", json{{"index", k}, {"params", plan.points[k]}, {"replaced_draws", points[k].replaced_draws}}.dump(2) + "\n");
 
     BatchOptions bo;
     bo.runs = opt.runs;
@@ -153,7 +214,7 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
     const auto report = run_batch(bo, [&](std::uint64_t index, std::uint64_t seed) {
       Scenario s;
       try {
-        s = scenario_for_run(doc, base, seed);
+        s = scenario_for_run(doc, base, seed, points[k].fixed);
       } catch (const ScenarioError& e) {
         return eval::to_json(eval::RunRecord{index, seed, "failed", std::string("scenario draw: ") + e.what(), {}});
       }
@@ -171,11 +232,19 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
   eval::SweepOptions so;
   so.bootstrap.resamples = opt.bootstrap_resamples;
   json sweep = eval::make_sweep_json(results, so, plan.saltelli);
+  const auto replaced = replaced_draw_keys(points);
+  sweep["replaced_draws"] = replaced;
   sweep["scenario"] = scenario_name;
   sweep["runs_per_point"] = opt.runs;
   sweep["master_seed"] = opt.master_seed;
   io::write_file_atomic(out_dir + "/sweep.json", sweep.dump(2) + "\n");
-  io::write_file_atomic(out_dir + "/sweep.md", "# Sweep: " + scenario_name + "\n\n" + eval::sweep_markdown(sweep));
+  std::string head = "# Sweep: " + scenario_name + "\n\n" + std::to_string(plan.points.size()) + " points x " +
+                     std::to_string(opt.runs) + " runs, master seed " + std::to_string(opt.master_seed) +
+                     " (the same run seeds at every point).\n\n";
+  for (const auto& k : replaced)
+    head += "- " + k + ": the sweep value replaces the monte_carlo.vary draw (the other draws are unchanged).\n";
+  if (!replaced.empty()) head += "\n";
+  io::write_file_atomic(out_dir + "/sweep.md", head + eval::sweep_markdown(sweep));
   return sweep;
 }
 

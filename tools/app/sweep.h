@@ -4,6 +4,10 @@
 // not drowned in run-to-run noise). A point's scenario is the base document with the point's
 // values applied exactly like `--set key=value`, so a point's runs.jsonl equals the runs.jsonl
 // of `winta mc SCENARIO --set key=value` with the same master seed and run count.
+// Values may be numbers, booleans or strings (imu.preset=adis16465,hg4930), each validated like
+// --set before anything runs. A swept key that monte_carlo.vary draws takes the sweep's value
+// instead of the draw (the draw is still made, so the other keys' draws stay the same at every
+// point); sweep.json lists such keys under "replaced_draws" and the command says so.
 // Layout: DIR/sweep_def.json (what defines the sweep; --resume must match it),
 //         DIR/points/<k>/{batch.json, runs.jsonl, summary.json, summary.md, point.json},
 //         DIR/sweep.json (eval::make_sweep_json), DIR/sweep.md (eval::sweep_markdown).
@@ -22,7 +26,7 @@
 namespace winta::app {
 
 struct SweepSpec {
-  std::vector<std::string> params;  // "key=v1,v2,..." | "key=start:stop:step" (grid); "key=lo:hi" (sampled)
+  std::vector<std::string> params;  // "key=v1,v2,..." | "key=start:stop:step" (grid); "key=lo:hi" | "key=v1,v2,..." (sampled)
   std::string sample;               // "" = grid (Cartesian product); "lhs" | "sobol" = Saltelli design
   std::size_t points = 0;           // [-] budget of model evaluations for sampled sweeps (design uses N (d + 2))
   std::uint64_t design_seed = 1;    // seed of the LHS design (Sobol sequence is deterministic)
@@ -38,11 +42,14 @@ struct SweepPlan {
 };
 
 // Parses the --param texts and builds the points. Throws std::invalid_argument naming the bad text.
+// Sampled "lo:hi" ranges of integer keys (per the key reference) draw integers.
 SweepPlan make_sweep_plan(const SweepSpec& spec);
 
 // The value as a --set literal: integral values without a decimal point (so integer keys accept
-// them), others shortest round-trip.
+// them), others shortest round-trip; strings as their text (quoted only when the text would
+// otherwise read as a JSON literal), booleans as true/false.
 std::string format_param_value(double value);
+std::string format_param_value(const nlohmann::json& value);
 
 // The --set overrides of one point (key=value for each parameter).
 std::vector<SetOverride> point_overrides(const eval::ParamPoint& point);
@@ -51,9 +58,11 @@ std::vector<SetOverride> point_overrides(const eval::ParamPoint& point);
 struct SweepPointScenario {
   ScenarioDocument doc;
   Scenario base;
+  std::vector<SetOverride> fixed;           // the point's values (they replace monte_carlo.vary draws)
+  std::vector<std::string> replaced_draws;  // monte_carlo.vary keys whose draw the point replaces
 };
 
-// Applies every point to `doc` and validates it before anything runs. Throws ScenarioError
+// Applies every point to `doc` and validates it before anything runs. Throws std::invalid_argument
 // (exit code 2) for the first bad point, its index and values prefixed to the message.
 std::vector<SweepPointScenario> resolve_sweep_points(const ScenarioDocument& doc, const SweepPlan& plan);
 
@@ -73,5 +82,10 @@ nlohmann::json run_sweep(const std::string& out_dir, const std::string& scenario
 // The JSON that defines a sweep (stored as sweep_def.json; --resume checks it).
 nlohmann::json sweep_definition(const std::string& scenario_name, const SweepSpec& spec, const SweepPlan& plan,
                                 const SweepRunOptions& opt, const Scenario& base);
+
+// The monte_carlo.vary keys the sweep replaces (union over points, in vary order) and one line
+// per key saying so, for the command's output.
+std::vector<std::string> replaced_draw_keys(const std::vector<SweepPointScenario>& points);
+std::string replaced_draws_note(const std::vector<std::string>& keys);
 
 }  // namespace winta::app

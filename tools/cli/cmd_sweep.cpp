@@ -1,4 +1,5 @@
 // winta sweep SCENARIO --param k=v1,v2,... | k=start:stop:step ... [--sample lhs|sobol --points M]
+//             (values: numbers, true/false or strings, validated like --set)
 //             --runs N [--threads T] [--seed MASTER] [--set k=v]... --out DIR [--resume] [--force]
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,7 @@ int run_sweep_command(const SweepArgs& a) {
 
   std::cout << "sweep " << base.name << ": " << plan.kind << ", " << plan.points.size() << " points x " << opt.runs
             << " runs (master seed " << opt.master_seed << ")\n";
+  std::cout << app::replaced_draws_note(app::replaced_draw_keys(points));
   app::run_sweep(a.out, base.name, plan, points, opt);
   std::cout << "sweep: " << a.out << "/sweep.md, " << a.out << "/sweep.json\n";
   return 0;
@@ -73,7 +75,9 @@ void add_sweep_command(CLI::App& app, Action& action) {
       "sweep", "Parameter sweep: a Monte-Carlo batch per point with common random numbers; Sobol indices if sampled");
   cmd->add_option("scenario", a->scenario, "Scenario JSON file")->required();
   cmd->add_option("--param", a->params,
-                  "key=v1,v2,... or key=start:stop:step (grid); key=lo:hi with --sample (repeatable)")
+                  "key=v1,v2,... (numbers, true/false or strings) or key=start:stop:step (grid); key=lo:hi or "
+                  "key=v1,v2,... (levels) with --sample (repeatable); a key monte_carlo.vary draws takes the "
+                  "sweep value instead of the draw")
       ->required();
   cmd->add_option("--sample", a->sample, "Sampled sweep: lhs or sobol (Saltelli design for Sobol indices)")
       ->check(CLI::IsMember({"lhs", "sobol"}));

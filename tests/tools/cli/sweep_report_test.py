@@ -5,6 +5,10 @@ Usage: sweep_report_test.py WINTA_BINARY   (cwd = source dir)
   1. a 2-point x 2-run sweep gives, per point, exactly the runs.jsonl of `winta mc --set key=value`
      (common random numbers: the same run seeds at every point);
   2. a bad point value exits 2 before anything is written; --resume recomputes nothing;
+  2b. a swept key that monte_carlo.vary draws takes the sweep value and leaves the other draws as
+     they were: the point equals `winta mc` with that key's draw pinned to the value
+     ({"uniform": [v, v]} consumes the same random number), and the output says so; a string
+     sweep (imu.preset) with a bad value exits 2 naming the key;
   3. Slurm array shards (SLURM_ARRAY_TASK_ID set by hand) + merge == one single-machine batch;
   4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir.
 """
@@ -68,7 +72,24 @@ try:
     p = run([WINTA, "sweep", SCEN, "--param", KEY + "=2,20", "--runs", "2", "--quiet", "--out", bad], expect=2)
     check("sweep point 1" in p.stderr and "/gnss/outages/0/duration_s" in p.stderr, "bad point message: " + p.stderr)
     check(not os.path.exists(bad), "bad sweep left an output directory behind")
-    run([WINTA, "sweep", SCEN, "--param", "imu.noise_scale=1,2", "--runs", "1", "--quiet", "--out", bad], expect=2)
+    p = run([WINTA, "sweep", SCEN, "--param", "imu.preset=hg4930,nonesuch", "--runs", "1", "--quiet", "--out", bad],
+            expect=2)
+    check("/imu/preset" in p.stderr and not os.path.exists(bad), "bad string value message: " + p.stderr)
+
+    # 2b. a key monte_carlo.vary draws: the sweep value replaces the draw, the other draws stay
+    vs = tmp + "/vary_sweep"
+    p = run([WINTA, "sweep", SCEN, "--param", "imu.noise_scale=1,2", "--runs", "2", "--quiet", "--out", vs])
+    check("imu.noise_scale replaces its monte_carlo.vary draw" in p.stdout, "no replaced-draw note: " + p.stdout)
+    vj = json.load(open(vs + "/sweep.json"))
+    check(vj.get("replaced_draws") == ["imu.noise_scale"], "sweep.json replaced_draws: %s" % vj.get("replaced_draws"))
+    pinned = '{"route.start_offset_m": {"uniform": [0.0, 40.0]}, "imu.noise_scale": {"uniform": [2, 2]}}'
+    mc = tmp + "/mc_pinned"
+    run([WINTA, "mc", SCEN, "--runs", "2", "--set", "monte_carlo.vary=" + pinned, "--quiet", "--out", mc])
+    a, b = lines(vs + "/points/1/runs.jsonl"), lines(mc + "/runs.jsonl")
+    check(len(a) == 2 and a == b, "vary-replaced point differs from mc with the draw pinned:\n%s\n%s" % (a, b))
+    check(lines(vs + "/points/0/runs.jsonl") != a, "imu.noise_scale=1 and =2 gave identical runs")
+    pv = vj["points"][1].get("paired", {}).get("winta_gil_vs_gnss_ins", {}).get("heading_rmse_deg", {})
+    check(pv.get("n") == 2 and isinstance(pv.get("mean_diff"), float), "sweep.json paired differences: %s" % pv)
     run([WINTA, "sweep", SCEN, "--param", KEY + "=2,4", "--runs", "2", "--quiet", "--out", sw], expect=2)  # not fresh
     p = run([WINTA, "sweep", SCEN, "--param", KEY + "=2,4", "--runs", "2", "--quiet", "--out", sw, "--resume"])
     check(p.stderr.count("0 run now") == 2, "--resume reran runs: " + p.stderr)
