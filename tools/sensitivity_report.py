@@ -1,0 +1,494 @@
+#!/usr/bin/python3
+"""Report of the sensitivity study (tools/sensitivity.sh): paired differences per sweep point.
+
+Usage: sensitivity_report.py [DIR]   (default results/sensitivity)
+
+DIR/<factor>/ is a `winta sweep` directory (sweep_def.json, sweep.json, points/<k>/runs.jsonl)
+plus factor.json from the driver. For every point and every pair (WinTA-GIL variant - reference)
+the differences are taken run by run (the runs of a point share their seeds with the runs of
+every other point and every method of a run sees the same data), over the runs where both
+methods report the metric. Per point: mean difference, 95 % percentile-bootstrap CI of the mean
+(B = 2000, as evaluation/statistics.cpp), two-sided Wilcoxon signed-rank p (scipy.stats.wilcoxon
+when Debian's python3-scipy is installed, else the normal approximation with tie and continuity
+correction of evaluation/wilcoxon.cpp). Verdict: "better" when the CI lies below 0 (lower error),
+"worse" when above, else "equal".
+
+Writes DIR/<factor>/sensitivity.md, DIR/<factor>/paired_<metric>.{png,svg} (1-D factors) or
+heat maps (2-D), DIR/sobol/sobol_<metric>.{png,svg}, DIR/summary.{png,svg} and DIR/README.md.
+A missing method (e.g. winta_gil_consistent in an older binary) drops its pairs with a note.
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+try:
+    from scipy.stats import wilcoxon as scipy_wilcoxon
+except ImportError:  # pragma: no cover - Debian 12 python3-scipy is optional
+    scipy_wilcoxon = None
+
+VARIANTS = ["winta_gil", "winta_gil_consistent"]
+REFERENCES = ["baseline", "gnss_ins"]
+# heading metrics the study is about: whole run, startup span, recovery span(s)
+METRIC_ORDER = ["heading_rmse_deg", "startup_heading_rmse_deg", "recovery_heading_rmse_deg"]
+BOOT = 2000
+LEVEL = 0.95
+
+
+def load_runs(path):
+    out = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line:
+                continue
+            try:
+                r = json.loads(line)
+            except ValueError:
+                continue  # a truncated tail of an interrupted batch
+            if r.get("status", "ok") == "ok":
+                out.append(r)
+    out.sort(key=lambda r: r.get("run", 0))
+    return out
+
+
+def value(run, method, metric):
+    m = run.get("methods", {}).get(method)
+    if not m or m.get("failed", 0) == 1:
+        return None
+    v = m.get(metric)
+    return float(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+
+
+def bootstrap_ci(d, seed):
+    if len(d) == 0:
+        return (math.nan, math.nan)
+    if len(d) == 1:
+        return (d[0], d[0])
+    rng = np.random.default_rng(seed)
+    means = rng.choice(d, size=(BOOT, len(d)), replace=True).mean(axis=1)
+    tail = 50.0 * (1.0 - LEVEL)
+    return tuple(np.percentile(means, [tail, 100.0 - tail]))
+
+
+def wilcoxon_p(d):
+    d = np.asarray([x for x in d if x != 0.0])
+    n = len(d)
+    if n == 0:
+        return 1.0
+    if scipy_wilcoxon is not None:
+        return float(scipy_wilcoxon(d).pvalue)
+    ranks = rank_abs(d)
+    w = ranks[d > 0].sum()
+    _, counts = np.unique(np.abs(d), return_counts=True)
+    var = n * (n + 1) * (2 * n + 1) / 24.0 - (counts ** 3 - counts).sum() / 48.0
+    if var <= 0:
+        return 1.0
+    z = (abs(w - n * (n + 1) / 4.0) - 0.5) / math.sqrt(var)
+    return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
+
+
+def rank_abs(d):
+    a = np.abs(d)
+    order = np.argsort(a, kind="mergesort")
+    ranks = np.empty(len(a))
+    i = 0
+    while i < len(a):
+        j = i
+        while j + 1 < len(a) and a[order[j + 1]] == a[order[i]]:
+            j += 1
+        ranks[order[i:j + 1]] = 0.5 * (i + j) + 1.0
+        i = j + 1
+    return ranks
+
+
+def paired(runs, a, b, metric, seed):
+    va, vb, d = [], [], []
+    for r in runs:
+        x, y = value(r, a, metric), value(r, b, metric)
+        if x is not None and y is not None:
+            va.append(x)
+            vb.append(y)
+            d.append(x - y)
+    if not d:
+        return None
+    lo, hi = bootstrap_ci(np.asarray(d), seed)
+    verdict = "better" if hi < 0 else "worse" if lo > 0 else "equal"
+    p = wilcoxon_p(d)
+    return {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
+            "ci": (float(lo), float(hi)), "p": p, "verdict": verdict,
+            # marked in the figures: the CI excludes 0 and the signed-rank test agrees
+            "significant": verdict != "equal" and p < 0.05}
+
+
+def label(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return "%g" % v
+    return str(v)
+
+
+def fmt(x, digits=3):
+    return "--" if x is None or not isinstance(x, (int, float)) or not math.isfinite(x) else "%.*g" % (digits, x)
+
+
+def save(fig, stem):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(stem + "." + ext, dpi=120)
+    plt.close(fig)
+
+
+class Factor:
+    def __init__(self, d):
+        self.dir = d
+        self.name = os.path.basename(d.rstrip("/"))
+        self.defn = json.load(open(os.path.join(d, "sweep_def.json")))
+        self.sweep = json.load(open(os.path.join(d, "sweep.json")))
+        fj = os.path.join(d, "factor.json")
+        self.meta = json.load(open(fj)) if os.path.exists(fj) else {}
+        self.params = self.sweep.get("params", [])
+        self.kind = self.sweep.get("kind", "grid")
+        self.points = []
+        for p in self.sweep.get("points", []):
+            runs = load_runs(os.path.join(d, "points", str(p["index"]), "runs.jsonl"))
+            self.points.append({"index": p["index"], "params": p["params"], "runs": runs})
+        methods = {m for p in self.points for r in p["runs"] for m in r.get("methods", {})}
+        self.methods = methods
+        self.pairs = [(a, b) for a in VARIANTS for b in REFERENCES if a in methods and b in methods]
+        self.missing = [m for m in VARIANTS + REFERENCES if m not in methods]
+        found = {k for p in self.points for r in p["runs"] for mm in r.get("methods", {}).values() for k in mm}
+        extra = sorted(k for k in found if k.endswith("heading_rmse_deg") and k not in METRIC_ORDER and
+                       (k.startswith("startup_") or k.startswith("recovery_")) and not k[len("recovery_"):][:1].isdigit())
+        self.metrics = [m for m in METRIC_ORDER if m in found] + extra
+        self.results = {}  # (point index, a, b, metric) -> paired()
+        for p in self.points:
+            for a, b in self.pairs:
+                for k in self.metrics:
+                    seed = hash_seed(self.name, p["index"], a, b, k)
+                    self.results[(p["index"], a, b, k)] = paired(p["runs"], a, b, k, seed)
+
+    def levels(self, prm):
+        vals = []
+        for p in self.points:
+            v = p["params"].get(prm)
+            if v not in vals:
+                vals.append(v)
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+            vals.sort()
+        return vals
+
+    def point_label(self, p):
+        return ", ".join("%s=%s" % (short(k), label(p["params"][k])) for k in self.params if k in p["params"])
+
+    def conditions(self):
+        scen = self.meta.get("scenario_file") or self.defn.get("scenario")
+        cmd = self.meta.get("command", [])
+        sets = [cmd[i + 1] for i in range(len(cmd) - 1) if cmd[i] == "--set"]
+        seeds = self.defn.get("master_seed")
+        runs = self.defn.get("runs")
+        return scen, runs, seeds, sets
+
+
+def hash_seed(*parts):
+    h = 1469598103934665603
+    for ch in "|".join(str(p) for p in parts):
+        h = ((h ^ ord(ch)) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def short(key):
+    return key.split(".")[-1]
+
+
+def factor_markdown(f):
+    scen, runs, seed, sets = f.conditions()
+    out = ["# Sensitivity: %s" % f.name, ""]
+    if f.meta.get("title"):
+        out += [f.meta["title"], ""]
+    out += ["Conditions: scenario `%s`, %s runs per point, master seed %s (run i has seed derive_run_seed(%s, i) "
+            "at every point)%s." % (scen, runs, seed, seed, (", with " + ", ".join("`%s`" % s for s in sets)) if sets else ""),
+            ""]
+    if f.sweep.get("replaced_draws"):
+        out += ["The sweep value replaces the monte_carlo.vary draw of: %s (the other draws are unchanged)." %
+                ", ".join("`%s`" % k for k in f.sweep["replaced_draws"]), ""]
+    if f.missing:
+        out += ["Not in these runs: %s (their pairs are left out)." % ", ".join(f.missing), ""]
+    out += ["Paired difference = A - B per run (negative: A has the lower error); 95 % bootstrap CI of the mean "
+            "difference; Wilcoxon signed-rank p; verdict from the CI.", ""]
+    for k in f.metrics:
+        out += ["## %s" % k, "", "| point | A - B | n | mean A | mean B | mean diff | 95 % CI | Wilcoxon p | verdict |",
+                "|---|---|---|---|---|---|---|---|---|"]
+        for p in f.points:
+            for a, b in f.pairs:
+                r = f.results.get((p["index"], a, b, k))
+                if not r:
+                    continue
+                out.append("| %s | %s - %s | %d | %s | %s | %s | [%s, %s] | %s | %s |" % (
+                    f.point_label(p), a, b, r["n"], fmt(r["mean_a"]), fmt(r["mean_b"]), fmt(r["mean_diff"]),
+                    fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
+        out.append("")
+    if f.kind == "sampled":
+        out += sobol_markdown(f)
+    return "\n".join(out) + "\n"
+
+
+def sobol_markdown(f, blocks=("sobol_paired", "sobol")):
+    out = []
+    titles = {"sobol_paired": "paired difference", "sobol": "metric mean"}
+    for block, title in ((b, titles[b]) for b in blocks):
+        for k, per in sorted((f.sweep.get(block) or {}).items()):
+            if k not in f.metrics:
+                continue
+            for who in sorted(per):
+                if block == "sobol" and who not in VARIANTS + REFERENCES:
+                    continue
+                if block == "sobol_paired" and not any(who == "%s_vs_%s" % ab for ab in f.pairs):
+                    continue
+                out += ["## Sobol indices of %s (%s: %s)" % (k, title, who), "",
+                        "| factor | S1 | S1 95 % CI | ST | ST 95 % CI |", "|---|---|---|---|---|"]
+                for prm, s in per[who].items():
+                    out.append("| %s | %s | [%s, %s] | %s | [%s, %s] |" % (
+                        prm, fmt(s.get("S1")), fmt((s.get("S1_ci") or [None, None])[0]),
+                        fmt((s.get("S1_ci") or [None, None])[1]), fmt(s.get("ST")),
+                        fmt((s.get("ST_ci") or [None, None])[0]), fmt((s.get("ST_ci") or [None, None])[1])))
+                out.append("")
+    return out
+
+
+def fig_1d(f, k):
+    prm = f.params[0]
+    lv = f.levels(prm)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    width = 0.8 / max(1, len(f.pairs))
+    for j, (a, b) in enumerate(f.pairs):
+        xs, ys, lo, hi, sig = [], [], [], [], []
+        for p in f.points:
+            r = f.results.get((p["index"], a, b, k))
+            if not r:
+                continue
+            xs.append(lv.index(p["params"][prm]) + (j - (len(f.pairs) - 1) / 2.0) * width)
+            ys.append(r["mean_diff"])
+            lo.append(r["mean_diff"] - r["ci"][0])
+            hi.append(r["ci"][1] - r["mean_diff"])
+            sig.append(r["significant"])
+        if not xs:
+            continue
+        eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label="%s - %s" % (a, b), mfc="none")
+        color = eb[0].get_color()
+        sx = [x for x, s in zip(xs, sig) if s]
+        sy = [y for y, s in zip(ys, sig) if s]
+        ax.plot(sx, sy, "o", color=color)
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xticks(range(len(lv)), [label(v) for v in lv])
+    ax.set_xlabel(prm)
+    ax.set_ylabel("paired diff of %s [deg]" % k)
+    ax.set_title("%s: mean A - B, 95 %% CI (filled: CI excludes 0 and Wilcoxon p < 0.05)" % f.name, fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, os.path.join(f.dir, "paired_" + k))
+
+
+def fig_2d(f, k):
+    pa, pb = f.params[0], f.params[1]
+    la, lb = f.levels(pa), f.levels(pb)
+    for a, b in f.pairs:
+        z = np.full((len(lb), len(la)), np.nan)
+        txt = {}
+        for p in f.points:
+            r = f.results.get((p["index"], a, b, k))
+            if not r:
+                continue
+            i, j = lb.index(p["params"][pb]), la.index(p["params"][pa])
+            z[i, j] = r["mean_diff"]
+            txt[(i, j)] = "%.2g%s\np=%.2g" % (r["mean_diff"], "*" if r["significant"] else "", r["p"])
+        if not np.isfinite(z).any():
+            continue
+        m = np.nanmax(np.abs(z)) or 1.0
+        fig, ax = plt.subplots(figsize=(6.5, 5))
+        im = ax.imshow(z, origin="lower", aspect="auto", cmap="RdBu_r", vmin=-m, vmax=m)
+        for (i, j), t in txt.items():
+            ax.text(j, i, t, ha="center", va="center", fontsize=7, color="w" if abs(z[i, j]) > 0.6 * m else "k")
+        ax.set_xticks(range(len(la)), [label(v) for v in la])
+        ax.set_yticks(range(len(lb)), [label(v) for v in lb])
+        ax.set_xlabel(pa)
+        ax.set_ylabel(pb)
+        ax.set_title("%s - %s, %s\n(*: 95 %% CI excludes 0 and Wilcoxon p < 0.05; blue: A better)" % (a, b, k),
+                     fontsize=8)
+        fig.colorbar(im, ax=ax, label="mean paired difference [deg]")
+        save(fig, os.path.join(f.dir, "heatmap_%s_%s_vs_%s" % (k, a, b)))
+
+
+def fig_sobol(f, k):
+    per = (f.sweep.get("sobol_paired") or {}).get(k) or {}
+    keys = [w for w in ("%s_vs_%s" % ab for ab in f.pairs) if w in per]
+    if not keys:
+        return
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.5 * len(keys), 0.45 * len(f.params) + 2), squeeze=False)
+    for ax, who in zip(axes[0], keys):
+        idx = per[who]
+        names = list(idx)
+        y = np.arange(len(names))
+        for off, key, lab in ((0.2, "ST", "total $S_T$"), (-0.2, "S1", "first-order $S_1$")):
+            v = np.array([idx[n].get(key) if idx[n].get(key) is not None else np.nan for n in names], dtype=float)
+            ci = np.array([idx[n].get(key + "_ci") or [np.nan, np.nan] for n in names], dtype=float)
+            err = np.nan_to_num(np.vstack([v - ci[:, 0], ci[:, 1] - v]).clip(min=0))
+            ax.barh(y + off, np.nan_to_num(v), height=0.4, xerr=err, label=lab)
+        ax.set_yticks(y, [short(n) for n in names])
+        ax.set_title(who, fontsize=8)
+        ax.grid(alpha=0.3, axis="x")
+        ax.legend(fontsize=7)
+    fig.suptitle("Sobol indices of the paired difference of %s (95 %% bootstrap CI)" % k, fontsize=9)
+    save(fig, os.path.join(f.dir, "sobol_" + k))
+
+
+def fig_summary(factors, out_dir):
+    """Rows: every level of every one-factor sweep; columns: variant x metric vs baseline."""
+    cols = [(a, k) for k in METRIC_ORDER for a in VARIANTS]
+    cols = [c for c in cols if any((c[0], "baseline") in f.pairs and c[1] in f.metrics for f in factors)]
+    rows = []
+    for f in factors:
+        if f.kind != "grid":
+            continue
+        for p in f.points:
+            rows.append((f, p))
+    if not rows or not cols:
+        return False
+    z = np.full((len(rows), len(cols)), np.nan)
+    txt = {}
+    for i, (f, p) in enumerate(rows):
+        for j, (a, k) in enumerate(cols):
+            r = f.results.get((p["index"], a, "baseline", k))
+            if not r:
+                continue
+            sign = {"better": -1.0, "worse": 1.0, "equal": 0.0}[r["verdict"]]
+            # colour: verdict; depth: size of the mean difference relative to the baseline's mean
+            rel = abs(r["mean_diff"]) / max(abs(r["mean_b"]), 1e-9)
+            z[i, j] = sign * min(1.0, 0.25 + rel)
+            txt[(i, j)] = "%+.2g" % r["mean_diff"]
+    fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 3.5, 0.28 * len(rows) + 1.8))
+    ax.imshow(z, aspect="auto", cmap="RdYlGn_r", vmin=-1, vmax=1)
+    for (i, j), t in txt.items():
+        ax.text(j, i, t, ha="center", va="center", fontsize=6)
+    ax.set_xticks(range(len(cols)), ["%s\n%s" % (a, k.replace("_heading_rmse_deg", "").replace("heading_rmse_deg", "whole run"))
+                                     for a, k in cols], fontsize=7)
+    ax.set_yticks(range(len(rows)), ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows], fontsize=6)
+    ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run\n"
+                 "green: better (95 % CI below 0), yellow: equal (CI contains 0), red: worse; "
+                 "depth ~ |diff| / baseline", fontsize=8)
+    save(fig, os.path.join(out_dir, "summary"))
+    return True
+
+
+def readme(factors, out_dir, summary_made):
+    lines = ["# Sensitivity study (issue 15)", "",
+             "Generated by `tools/sensitivity_report.py` from the sweeps of `tools/sensitivity.sh`; do not edit by hand.",
+             "Regenerate: `RUNS=<n> tools/sensitivity.sh` (every factor, then this report).", "",
+             "Every point of a factor is a Monte-Carlo batch with common random numbers: run i has the same seed at "
+             "every point, so the differences are paired run by run (A - B, negative = A has the lower heading "
+             "error). Cells: mean difference [95 % bootstrap CI], Wilcoxon signed-rank p; better / worse when the "
+             "CI excludes 0.", ""]
+    if summary_made:
+        lines += ["![summary](summary.png)", ""]
+    lines += ["| factor | levels | scenario | runs per point | master seed | fixed settings | wall [s] |",
+              "|---|---|---|---|---|---|---|"]
+    for f in factors:
+        scen, runs, seed, sets = f.conditions()
+        lv = "; ".join("%s: %s" % (short(p), ", ".join(label(v) for v in f.levels(p))) for p in f.params) \
+            if f.kind == "grid" else "%d sampled points" % len(f.points)
+        lines.append("| [%s](%s/sensitivity.md) | %s | `%s` | %s | %s | %s | %s |" % (
+            f.name, f.name, lv, scen, runs, seed, ", ".join("`%s`" % s for s in sets) or "--",
+            f.meta.get("wall_s", "--")))
+    lines.append("")
+    for f in factors:
+        if f.kind != "grid":
+            continue
+        k = "recovery_heading_rmse_deg" if "recovery_heading_rmse_deg" in f.metrics else (f.metrics or [None])[0]
+        if not k:
+            continue
+        scen, runs, seed, _ = f.conditions()
+        lines += ["## %s (%s, %s runs, seed %s)" % (f.name, scen, runs, seed), "",
+                  "| point | " + " | ".join("%s - %s" % ab for ab in f.pairs) + " |",
+                  "|---|" + "---|" * len(f.pairs)]
+        for p in f.points:
+            cells = []
+            for a, b in f.pairs:
+                r = f.results.get((p["index"], a, b, k))
+                cells.append("--" if not r else "%s [%s, %s] p=%s %s" % (
+                    fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
+            lines.append("| %s | %s |" % (f.point_label(p), " | ".join(cells)))
+        lines += ["", "Metric: `%s` [deg]; all metrics and figures: [%s/sensitivity.md](%s/sensitivity.md)." %
+                  (k, f.name, f.name), ""]
+        if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
+            lines += ["![%s](%s/paired_%s.png)" % (f.name, f.name, k), ""]
+        elif len(f.params) == 2:
+            for a, b in f.pairs:
+                if b == "baseline" and os.path.exists(os.path.join(f.dir, "heatmap_%s_%s_vs_%s.png" % (k, a, b))):
+                    lines += ["![%s %s](%s/heatmap_%s_%s_vs_%s.png)" % (f.name, a, f.name, k, a, b), ""]
+    for f in factors:
+        if f.kind != "sampled":
+            continue
+        scen, runs, seed, sets = f.conditions()
+        lines += ["## %s: global variance-based analysis (%s, %d points x %s runs, seed %s)" % (
+            f.name, scen, len(f.points), runs, seed), "",
+            "Saltelli design on a Sobol sequence (N = %s base rows, N (d + 2) points); output of a point: the mean "
+            "paired difference over its runs; S1 / ST: Saltelli 2010 / Jansen estimators, 95 %% bootstrap CIs "
+            "over the base rows (evaluation/sobol_indices.cpp). Ranges: %s." % (
+                f.sweep.get("n_base", len(f.points) // (len(f.params) + 2)),
+                ", ".join("`%s`" % a for a in f.defn.get("params", []))), ""]
+        lines += sobol_markdown(f, blocks=("sobol_paired",))
+        for k in f.metrics:
+            if os.path.exists(os.path.join(f.dir, "sobol_%s.png" % k)):
+                lines += ["![sobol %s](%s/sobol_%s.png)" % (k, f.name, k), ""]
+    few = sorted({f.defn.get("runs") for f in factors if (f.defn.get("runs") or 0) < 10})
+    if few:
+        lines += ["Caution: factors with %s runs per point: a bootstrap CI of so few paired differences is far too "
+                  "narrow and the signed-rank p cannot go below 2 / 2^n; read those rows as a smoke test." %
+                  " / ".join(str(r) for r in few), ""]
+    missing = sorted({m for f in factors for m in f.missing})
+    if missing:
+        lines += ["Methods not present in some factors' runs: %s." % ", ".join(missing), ""]
+    lines += ["Wilcoxon p: %s." % ("scipy.stats.wilcoxon" if scipy_wilcoxon else
+                                  "normal approximation with tie and continuity correction"), ""]
+    open(os.path.join(out_dir, "README.md"), "w").write("\n".join(lines))
+
+
+def main():
+    out_dir = sys.argv[1] if len(sys.argv) > 1 else "results/sensitivity"
+    factors = []
+    for name in sorted(os.listdir(out_dir)) if os.path.isdir(out_dir) else []:
+        d = os.path.join(out_dir, name)
+        if os.path.exists(os.path.join(d, "sweep.json")) and os.path.exists(os.path.join(d, "sweep_def.json")):
+            try:
+                factors.append(Factor(d))
+            except (OSError, ValueError, KeyError) as e:
+                print("sensitivity_report: skipping %s (%s)" % (d, e), file=sys.stderr)
+    if not factors:
+        print("sensitivity_report: no sweep directories in %s" % out_dir, file=sys.stderr)
+        return 2
+    for f in factors:
+        open(os.path.join(f.dir, "sensitivity.md"), "w").write(factor_markdown(f))
+        for k in f.metrics:
+            if f.kind == "sampled":
+                fig_sobol(f, k)
+            elif len(f.params) == 1:
+                fig_1d(f, k)
+            elif len(f.params) == 2:
+                fig_2d(f, k)
+        if f.missing:
+            print("sensitivity_report: %s: no %s in the runs" % (f.name, ", ".join(f.missing)), file=sys.stderr)
+    made = fig_summary(factors, out_dir)
+    readme(factors, out_dir, made)
+    print("sensitivity_report: %d factors -> %s/README.md" % (len(factors), out_dir))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
