@@ -8,7 +8,10 @@
 #
 # Environment (defaults in brackets):
 #   RUNS [12]          Monte-Carlo runs per sweep point (the same run seeds at every point)
-#   SOBOL_POINTS [64]  budget of the Sobol sweep (N = SOBOL_POINTS / 8 base rows, N * 8 points)
+#   SOBOL_POINTS [64]  budget of the Sobol sweep (N = SOBOL_POINTS / 8 base rows, N * 8 points;
+#                      64 is a smoke test: stable indices want N >= 32, i.e. SOBOL_POINTS >= 256)
+#   SOBOL_RUNS [RUNS]  runs per Sobol point (the indices use each point's mean; their bootstrap CIs
+#                      resample the N base rows and do not include this Monte-Carlo noise)
 #   THREADS [2]        threads over the runs of a point
 #   SEED []            master seed (default: the scenario's monte_carlo.master_seed)
 #   SCENARIO [scenarios/paper/street02.json]
@@ -27,6 +30,7 @@ cd "$(dirname "$0")/.."
 
 RUNS=${RUNS:-12}
 SOBOL_POINTS=${SOBOL_POINTS:-64}
+SOBOL_RUNS=${SOBOL_RUNS:-$RUNS}
 THREADS=${THREADS:-2}
 SEED=${SEED:-}
 SCENARIO=${SCENARIO:-scenarios/paper/street02.json}
@@ -88,7 +92,9 @@ for row in "${FACTORS[@]}"; do
   selected "$name" || continue
   dir="$OUT/$name"
   read -r -a argv <<<"$args"
-  cmd=("$WINTA" sweep "$scen" "${argv[@]}" --runs "$RUNS" --threads "$THREADS" --quiet --out "$dir")
+  runs=$RUNS
+  [[ "$name" == sobol ]] && runs=$SOBOL_RUNS
+  cmd=("$WINTA" sweep "$scen" "${argv[@]}" --runs "$runs" --threads "$THREADS" --quiet --out "$dir")
   [[ -n "$SEED" ]] && cmd+=(--seed "$SEED")
   mode=()
   if [[ -f "$dir/sweep_def.json" ]]; then

@@ -52,8 +52,9 @@ def load_runs(path):
                 r = json.loads(line)
             except ValueError:
                 continue  # a truncated tail of an interrupted batch
-            if r.get("status", "ok") == "ok":
-                out.append(r)
+            # a run whose status is "failed" may still hold the methods that did not fail (their
+            # own "failed" flag is 0); value() leaves out only the failed methods
+            out.append(r)
     out.sort(key=lambda r: r.get("run", 0))
     return out
 
@@ -160,6 +161,9 @@ class Factor:
         for p in self.sweep.get("points", []):
             runs = load_runs(os.path.join(d, "points", str(p["index"]), "runs.jsonl"))
             self.points.append({"index": p["index"], "params": p["params"], "runs": runs})
+        # common random numbers: every point must hold the same (run, seed) pairs
+        seeds = [sorted((r.get("run"), r.get("seed")) for r in p["runs"]) for p in self.points]
+        self.crn = all(s == seeds[0] for s in seeds) if seeds else True
         methods = {m for p in self.points for r in p["runs"] for m in r.get("methods", {})}
         self.methods = methods
         self.pairs = [(a, b) for a in VARIANTS for b in REFERENCES if a in methods and b in methods]
@@ -216,6 +220,8 @@ def factor_markdown(f):
     out += ["Conditions: scenario `%s`, %s runs per point, master seed %s (run i has seed derive_run_seed(%s, i) "
             "at every point)%s." % (scen, runs, seed, seed, (", with " + ", ".join("`%s`" % s for s in sets)) if sets else ""),
             ""]
+    out += ["Common random numbers: %s." % ("the same run seeds at every point" if f.crn else
+                                               "NOT the same run seeds at every point (an interrupted point?)"), ""]
     if f.sweep.get("replaced_draws"):
         out += ["The sweep value replaces the monte_carlo.vary draw of: %s (the other draws are unchanged)." %
                 ", ".join("`%s`" % k for k in f.sweep["replaced_draws"]), ""]
@@ -474,6 +480,8 @@ def main():
         print("sensitivity_report: no sweep directories in %s" % out_dir, file=sys.stderr)
         return 2
     for f in factors:
+        if not f.crn:
+            print("sensitivity_report: %s: the points do not share their run seeds" % f.name, file=sys.stderr)
         open(os.path.join(f.dir, "sensitivity.md"), "w").write(factor_markdown(f))
         for k in f.metrics:
             if f.kind == "sampled":
