@@ -13,7 +13,7 @@ when Debian's python3-scipy is installed, else the normal approximation with tie
 correction of evaluation/wilcoxon.cpp). Verdict: "better" when the CI lies below 0 (lower error),
 "worse" when above, else "equal".
 
-Writes DIR/<factor>/sensitivity.md, DIR/<factor>/paired_<metric>.{png,svg} (1-D factors) or
+Writes DIR/<factor>/sensitivity.{md,json}, DIR/<factor>/paired_<metric>.{png,svg} (1-D factors) or
 heat maps (2-D), DIR/sobol/sobol_<metric>.{png,svg}, DIR/summary.{png,svg} and DIR/README.md.
 A missing method (e.g. winta_gil_consistent in an older binary) drops its pairs with a note.
 """
@@ -269,6 +269,20 @@ def sobol_markdown(f, blocks=("sobol_paired", "sobol")):
     return out
 
 
+def factor_json(f):
+    """The numbers of sensitivity.md, for scripts (results/README conclusions, tests)."""
+    scen, runs, seed, sets = f.conditions()
+    rows = []
+    for p in f.points:
+        for a, b in f.pairs:
+            for k in f.metrics:
+                r = f.results.get((p["index"], a, b, k))
+                if r:
+                    rows.append(dict(r, point=p["index"], params=p["params"], a=a, b=b, metric=k, ci=list(r["ci"])))
+    return {"factor": f.name, "scenario": scen, "runs": runs, "master_seed": seed, "sets": sets,
+            "common_random_numbers": f.crn, "missing_methods": f.missing, "rows": rows}
+
+
 def fig_1d(f, k):
     prm = f.params[0]
     lv = f.levels(prm)
@@ -483,6 +497,7 @@ def main():
         if not f.crn:
             print("sensitivity_report: %s: the points do not share their run seeds" % f.name, file=sys.stderr)
         open(os.path.join(f.dir, "sensitivity.md"), "w").write(factor_markdown(f))
+        json.dump(factor_json(f), open(os.path.join(f.dir, "sensitivity.json"), "w"), indent=1)
         for k in f.metrics:
             if f.kind == "sampled":
                 fig_sobol(f, k)

@@ -10,7 +10,8 @@ Usage: sweep_report_test.py WINTA_BINARY   (cwd = source dir)
      ({"uniform": [v, v]} consumes the same random number), and the output says so; a string
      sweep (imu.preset) with a bad value exits 2 naming the key;
   3. Slurm array shards (SLURM_ARRAY_TASK_ID set by hand) + merge == one single-machine batch;
-  4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir.
+  4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir;
+  5. tools/sensitivity_report.py on a sweep dir: its paired differences equal sweep.json's.
 """
 import json
 import os
@@ -122,6 +123,25 @@ try:
     check(any(f.startswith("sweep_") and f.endswith(".png") for f in figs) and
           any(f.startswith("sweep_") and f.endswith(".svg") for f in figs), "report (sweep): no sweep figures: %s" % figs)
     run([WINTA, "report", tmp + "/does_not_exist"], expect=2)
+
+    # 5. the study report reads sweep dirs; its run-by-run differences equal the C++ ones
+    study = tmp + "/study"
+    shutil.copytree(vs, study + "/noise_scale")
+    run(["/usr/bin/python3", "tools/sensitivity_report.py", study])
+    for f in ("README.md", "noise_scale/sensitivity.md", "noise_scale/sensitivity.json",
+              "noise_scale/paired_heading_rmse_deg.png"):
+        check(os.path.exists(study + "/" + f), "sensitivity_report: missing " + f)
+    if os.path.exists(study + "/noise_scale/sensitivity.json"):
+        rows = json.load(open(study + "/noise_scale/sensitivity.json"))["rows"]
+        cpp = json.load(open(vs + "/sweep.json"))["points"]
+        got = 0
+        for r in rows:
+            c = cpp[r["point"]]["paired"].get("%s_vs_%s" % (r["a"], r["b"]), {}).get(r["metric"])
+            if c and c.get("mean_diff") is not None:
+                got += 1
+                check(abs(r["mean_diff"] - c["mean_diff"]) < 1e-9 and r["n"] == c["n"],
+                      "sensitivity_report vs sweep.json: %s" % ((r, c),))
+        check(got > 0, "sensitivity_report: no paired rows to compare with sweep.json")
     run([WINTA, "report", mc, "--python", tmp + "/no_python"], expect=1)
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
