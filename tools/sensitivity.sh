@@ -14,7 +14,10 @@
 #                      resample the N base rows and do not include this Monte-Carlo noise)
 #   THREADS [2]        threads over the runs of a point
 #   SEED []            master seed (default: the scenario's monte_carlo.master_seed)
-#   SCENARIO [scenarios/paper/street02.json]
+#   SCENARIO [scenarios/paper/street02.json]  another scenario runs the rows not tied to street02's
+#                      street and outage (e.g. SCENARIO=scenarios/paper/seq003.json
+#                      OUT=results/sensitivity/seq003; seq003 has no scheduled outage, so no
+#                      recovery metric)
 #   OUT [results/sensitivity]   one directory per factor: OUT/<factor>/ (a `winta sweep` dir)
 #   WINTA [build/bin/winta]     PYTHON [/usr/bin/python3, which has numpy + matplotlib]
 #   FORCE [0]          1: redo a factor whose sweep definition changed (e.g. another RUNS);
@@ -90,6 +93,13 @@ mkdir -p "$OUT"
 for row in "${FACTORS[@]}"; do
   name=$(field "$row" 0); scen=$(field "$row" 1); title=$(field "$row" 2); args=$(field "$row" 3)
   selected "$name" || continue
+  # the outage, speed and Sobol rows lengthen street02's street and move its scheduled outage;
+  # another scenario (e.g. SCENARIO=scenarios/paper/seq003.json OUT=results/sensitivity/seq003)
+  # runs the rows that only set estimator, sensor and route-speed-free keys
+  if [[ "$scen" == "$SCENARIO" && "$SCENARIO" != scenarios/paper/street02.json && \
+        ( "$args" == *world.street_length_m* || "$args" == *gnss.outages.0* ) ]]; then
+    echo "== $name: skipped (its settings are made for street02)"; continue
+  fi
   dir="$OUT/$name"
   read -r -a argv <<<"$args"
   runs=$RUNS

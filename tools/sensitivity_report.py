@@ -71,7 +71,7 @@ def bootstrap_ci(d, seed):
     if len(d) == 0:
         return (math.nan, math.nan)
     if len(d) == 1:
-        return (d[0], d[0])
+        return (math.nan, math.nan)  # no spread to resample: no verdict from one run
     rng = np.random.default_rng(seed)
     means = rng.choice(d, size=(BOOT, len(d)), replace=True).mean(axis=1)
     tail = 50.0 * (1.0 - LEVEL)
@@ -120,12 +120,12 @@ def paired(runs, a, b, metric, seed):
     if not d:
         return None
     lo, hi = bootstrap_ci(np.asarray(d), seed)
-    verdict = "better" if hi < 0 else "worse" if lo > 0 else "equal"
+    verdict = "n<2" if len(d) < 2 else "better" if hi < 0 else "worse" if lo > 0 else "equal"
     p = wilcoxon_p(d)
     return {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
             "ci": (float(lo), float(hi)), "p": p, "verdict": verdict,
             # marked in the figures: the CI excludes 0 and the signed-rank test agrees
-            "significant": verdict != "equal" and p < 0.05}
+            "significant": verdict in ("better", "worse") and p < 0.05}
 
 
 def label(v):
@@ -388,7 +388,7 @@ def fig_summary(factors, out_dir):
             r = f.results.get((p["index"], a, "baseline", k))
             if not r:
                 continue
-            sign = {"better": -1.0, "worse": 1.0, "equal": 0.0}[r["verdict"]]
+            sign = {"better": -1.0, "worse": 1.0, "equal": 0.0, "n<2": math.nan}[r["verdict"]]
             # colour: verdict; depth: size of the mean difference relative to the baseline's mean
             rel = abs(r["mean_diff"]) / max(abs(r["mean_b"]), 1e-9)
             z[i, j] = sign * min(1.0, 0.25 + rel)
