@@ -149,7 +149,7 @@ TEST(SweepDesign, GridIsCartesianFirstSlowest) {
 }
 
 TEST(SweepDesign, SampledPointsFormASaltelliDesignInRange) {
-  const SampledDesign s = sampled_points({{"a", 1.0, 3.0}, {"b", -1.0, 0.0}}, 100, DesignKind::LatinHypercube, 9);
+  const SampledDesign s = sampled_points({{"a", 1.0, 3.0, false, {}}, {"b", -1.0, 0.0, false, {}}}, 100, DesignKind::LatinHypercube, 9);
   EXPECT_EQ(s.layout.n_base, 25u);  // 100 / (2 + 2)
   ASSERT_EQ(s.points.size(), 100u);
   for (const auto& p : s.points) {
