@@ -203,7 +203,8 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
     const json batch = {{"scenario", base.name}, {"runs", opt.runs}, {"master_seed", opt.master_seed},
                         {"shard", {0, 1}}, {"resolved", scenario_to_json(base)}};
     io::write_file_atomic(dir + "/batch.json", batch.dump(2) + "\n");
-    io::write_file_atomic(dir + "/point.json", json{{"index", k}, {"params", plan.points[k]}, {"replaced_draws", points[k].replaced_draws}}.dump(2) + "\n");
+    const json point = {{"index", k}, {"params", plan.points[k]}, {"replaced_draws", points[k].replaced_draws}};
+    io::write_file_atomic(dir + "/point.json", point.dump(2) + "\n");
 
     BatchOptions bo;
     bo.runs = opt.runs;
