@@ -241,9 +241,32 @@ def factor_markdown(f):
                     f.point_label(p), a, b, r["n"], fmt(r["mean_a"]), fmt(r["mean_b"]), fmt(r["mean_diff"]),
                     fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
         out.append("")
+    out += decisions_markdown(f)
     if f.kind == "sampled":
         out += sobol_markdown(f)
     return "\n".join(out) + "\n"
+
+
+def decisions_markdown(f):
+    """Mean per run of the WinTA-GIL decision counters (winta_* numbers in runs.jsonl), if any."""
+    keys = sorted({k for p in f.points for r in p["runs"] for m in VARIANTS
+                   for k, v in r.get("methods", {}).get(m, {}).items()
+                   if k.startswith("winta_") and isinstance(v, (int, float)) and not isinstance(v, bool)})
+    if not keys:
+        return []
+    out = ["## WinTA-GIL decisions (mean per run)", "", "| point | method | " + " | ".join(keys) + " |",
+           "|---|---|" + "---|" * len(keys)]
+    for p in f.points:
+        for m in VARIANTS:
+            if m not in f.methods:
+                continue
+            cells = []
+            for k in keys:
+                v = [value(r, m, k) for r in p["runs"]]
+                v = [x for x in v if x is not None]
+                cells.append(fmt(float(np.mean(v))) if v else "--")
+            out.append("| %s | %s | %s |" % (f.point_label(p), m, " | ".join(cells)))
+    return out + [""]
 
 
 def sobol_markdown(f, blocks=("sobol_paired", "sobol")):
