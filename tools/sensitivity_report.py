@@ -438,6 +438,11 @@ def readme(factors, out_dir, summary_made):
              "every point, so the differences are paired run by run (A - B, negative = A has the lower heading "
              "error). Cells: mean difference [95 % bootstrap CI], Wilcoxon signed-rank p; better / worse when the "
              "CI excludes 0.", ""]
+    walls = [f.meta.get("wall_s") for f in factors if isinstance(f.meta.get("wall_s"), int)]
+    if walls:
+        threads = sorted({f.meta.get("threads") for f in factors if f.meta.get("threads")})
+        lines += ["Wall time of the sweeps: %.1f min (%s thread(s); per factor in the table)." %
+                  (sum(walls) / 60.0, "/".join(str(t) for t in threads) or "?"), ""]
     if summary_made:
         lines += ["![summary](summary.png)", ""]
     lines += ["| factor | levels | scenario | runs per point | master seed | fixed settings | wall [s] |",
