@@ -319,8 +319,9 @@ def fig_1d(f, k):
                 continue
             xs.append(lv.index(p["params"][prm]) + (j - (len(f.pairs) - 1) / 2.0) * width)
             ys.append(r["mean_diff"])
-            lo.append(r["mean_diff"] - r["ci"][0])
-            hi.append(r["ci"][1] - r["mean_diff"])
+            # no CI from a single run: no error bar
+            lo.append(r["mean_diff"] - r["ci"][0] if math.isfinite(r["ci"][0]) else 0.0)
+            hi.append(r["ci"][1] - r["mean_diff"] if math.isfinite(r["ci"][1]) else 0.0)
             sig.append(r["significant"])
         if not xs:
             continue
