@@ -5,8 +5,13 @@ Usage: sweep_report_test.py WINTA_BINARY   (cwd = source dir)
   1. a 2-point x 2-run sweep gives, per point, exactly the runs.jsonl of `winta mc --set key=value`
      (common random numbers: the same run seeds at every point);
   2. a bad point value exits 2 before anything is written; --resume recomputes nothing;
+  2b. a swept key that monte_carlo.vary draws takes the sweep value and leaves the other draws as
+     they were: the point equals `winta mc` with that key's draw pinned to the value
+     ({"uniform": [v, v]} consumes the same random number), and the output says so; a string
+     sweep (imu.preset) with a bad value exits 2 naming the key;
   3. Slurm array shards (SLURM_ARRAY_TASK_ID set by hand) + merge == one single-machine batch;
-  4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir.
+  4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir;
+  5. tools/sensitivity_report.py on a sweep dir: its paired differences equal sweep.json's.
 """
 import json
 import os
@@ -68,7 +73,24 @@ try:
     p = run([WINTA, "sweep", SCEN, "--param", KEY + "=2,20", "--runs", "2", "--quiet", "--out", bad], expect=2)
     check("sweep point 1" in p.stderr and "/gnss/outages/0/duration_s" in p.stderr, "bad point message: " + p.stderr)
     check(not os.path.exists(bad), "bad sweep left an output directory behind")
-    run([WINTA, "sweep", SCEN, "--param", "imu.noise_scale=1,2", "--runs", "1", "--quiet", "--out", bad], expect=2)
+    p = run([WINTA, "sweep", SCEN, "--param", "imu.preset=hg4930,nonesuch", "--runs", "1", "--quiet", "--out", bad],
+            expect=2)
+    check("/imu/preset" in p.stderr and not os.path.exists(bad), "bad string value message: " + p.stderr)
+
+    # 2b. a key monte_carlo.vary draws: the sweep value replaces the draw, the other draws stay
+    vs = tmp + "/vary_sweep"
+    p = run([WINTA, "sweep", SCEN, "--param", "imu.noise_scale=1,2", "--runs", "2", "--quiet", "--out", vs])
+    check("imu.noise_scale replaces its monte_carlo.vary draw" in p.stdout, "no replaced-draw note: " + p.stdout)
+    vj = json.load(open(vs + "/sweep.json"))
+    check(vj.get("replaced_draws") == ["imu.noise_scale"], "sweep.json replaced_draws: %s" % vj.get("replaced_draws"))
+    pinned = '{"route.start_offset_m": {"uniform": [0.0, 40.0]}, "imu.noise_scale": {"uniform": [2, 2]}}'
+    mc = tmp + "/mc_pinned"
+    run([WINTA, "mc", SCEN, "--runs", "2", "--set", "monte_carlo.vary=" + pinned, "--quiet", "--out", mc])
+    a, b = lines(vs + "/points/1/runs.jsonl"), lines(mc + "/runs.jsonl")
+    check(len(a) == 2 and a == b, "vary-replaced point differs from mc with the draw pinned:\n%s\n%s" % (a, b))
+    check(lines(vs + "/points/0/runs.jsonl") != a, "imu.noise_scale=1 and =2 gave identical runs")
+    pv = vj["points"][1].get("paired", {}).get("winta_gil_vs_gnss_ins", {}).get("heading_rmse_deg", {})
+    check(pv.get("n") == 2 and isinstance(pv.get("mean_diff"), float), "sweep.json paired differences: %s" % pv)
     run([WINTA, "sweep", SCEN, "--param", KEY + "=2,4", "--runs", "2", "--quiet", "--out", sw], expect=2)  # not fresh
     p = run([WINTA, "sweep", SCEN, "--param", KEY + "=2,4", "--runs", "2", "--quiet", "--out", sw, "--resume"])
     check(p.stderr.count("0 run now") == 2, "--resume reran runs: " + p.stderr)
@@ -101,6 +123,25 @@ try:
     check(any(f.startswith("sweep_") and f.endswith(".png") for f in figs) and
           any(f.startswith("sweep_") and f.endswith(".svg") for f in figs), "report (sweep): no sweep figures: %s" % figs)
     run([WINTA, "report", tmp + "/does_not_exist"], expect=2)
+
+    # 5. the study report reads sweep dirs; its run-by-run differences equal the C++ ones
+    study = tmp + "/study"
+    shutil.copytree(vs, study + "/noise_scale")
+    run(["/usr/bin/python3", "tools/sensitivity_report.py", study])
+    for f in ("README.md", "noise_scale/sensitivity.md", "noise_scale/sensitivity.json",
+              "noise_scale/paired_heading_rmse_deg.png"):
+        check(os.path.exists(study + "/" + f), "sensitivity_report: missing " + f)
+    if os.path.exists(study + "/noise_scale/sensitivity.json"):
+        rows = json.load(open(study + "/noise_scale/sensitivity.json"))["rows"]
+        cpp = json.load(open(vs + "/sweep.json"))["points"]
+        got = 0
+        for r in rows:
+            c = cpp[r["point"]]["paired"].get("%s_vs_%s" % (r["a"], r["b"]), {}).get(r["metric"])
+            if c and c.get("mean_diff") is not None:
+                got += 1
+                check(abs(r["mean_diff"] - c["mean_diff"]) < 1e-9 and r["n"] == c["n"],
+                      "sensitivity_report vs sweep.json: %s" % ((r, c),))
+        check(got > 0, "sensitivity_report: no paired rows to compare with sweep.json")
     run([WINTA, "report", mc, "--python", tmp + "/no_python"], expect=1)
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
