@@ -55,9 +55,10 @@ FACTORS=(
   "static_start|$SCENARIO|static start [s] (0: no standstill, gyro bias not removed)|--param route.static_start_s=0,5"
   "outage_length|$SCENARIO|GNSS outage length [s] (380 s run on a 700 m street)|--param gnss.outages.0.duration_s=10,30,100,300 --set duration_s=380 --set world.street_length_m=700"
   "sigma0|$SCENARIO|sigma_0 of Eq. 12 [rad/m]|--param estimator.winta.sigma0_rad_per_m=0.05,0.1,0.2,0.5,1"
-  "gate_ratio|$SCENARIO|informativeness gate ratio (0 = gate off)|--param estimator.winta.informative_sigma_ratio=0,0.5,0.8,1,2"
+  "gate_ratio|$SCENARIO|informativeness gate ratio of winta_gil_consistent (0 = gate off)|--param estimator.winta_consistent.informative_sigma_ratio=0,0.5,0.8,1,2"
   "range_noise|$SCENARIO|LiDAR range noise sigma [m]|--param lidar.range_sigma_m=0.01,0.02,0.05,0.1,0.2"
   "tunnel_range_noise|$TUNNEL|LiDAR range noise sigma [m] in a 300 m featureless tunnel (degenerate LIO)|--param lidar.range_sigma_m=0.02,0.05,0.1"
+  "baseline_fusion|$SCENARIO|initial heading error sigma [deg] x Baseline LIO fusion|--param estimator.initial_heading_error_deg=5,60 --param estimator.baseline.lio_fusion=velocity,pose"
   "multipath_rate|$SCENARIO|multipath burst rate [1/min] (bursts flagged FIX)|--param gnss.multipath_rate_per_min=0,0.5,1,2,5"
 )
 # The global analysis: six factors sampled jointly (Saltelli design on a Sobol sequence); ranges
