@@ -260,3 +260,63 @@ TEST(Methods, InvalidOptionsThrowNamingTheField) {
 
 }  // namespace
 }  // namespace winta::est
+
+namespace winta::est {
+namespace {
+
+// The ablation flags reach their code paths: each ablation differs from winta_gil in exactly the
+// way its name says, on the same input (the paper's ablation study needs nothing else to differ).
+TEST(Methods, AblationsAndTheConsistentVariantReachTheirCodePaths) {
+  Fixture f = make_fixture(true);
+  f.input.heading_prior = {f.input.heading_prior.yaw_rad + 20.0 * kDegToRad, 30.0 * kDegToRad};
+  // two FLOAT epochs inside the startup window: the quality filter drops them (a window restart),
+  // no_quality_filter keeps them
+  for (auto& g : f.input.gnss)
+    if (g.t_s == 8.0 || g.t_s == 9.0) g.status = GnssStatus::Float;
+  const EstimatorOptions o;
+  auto run = [&](MethodId id) {
+    const MethodResult r = run_method(id, f.input, o);
+    EXPECT_FALSE(r.failed) << to_string(id) << ": " << r.failure_reason;
+    EXPECT_TRUE(r.winta.has_value()) << to_string(id);
+    return r;
+  };
+  auto first_obs = [](const MethodResult& r) {
+    for (const Event& e : r.events)
+      if (e.kind == "heading_obs") return e;
+    ADD_FAILURE() << "no heading_obs";
+    return Event{};
+  };
+  const MethodResult full = run(MethodId::WintaGil);
+  ASSERT_GE(full.winta->injections, 1);  // the paper's method injects its startup window
+  const Event full_obs = first_obs(full);
+  // half_weight: the same window, sigma x sqrt(2)
+  const Event half_obs = first_obs(run(MethodId::HalfWeight));
+  EXPECT_DOUBLE_EQ(half_obs.t_s, full_obs.t_s);
+  EXPECT_NEAR(half_obs.values.at("sigma_deg"), full_obs.values.at("sigma_deg") * std::sqrt(2.0), 1e-9);
+  EXPECT_DOUBLE_EQ(half_obs.values.at("psi_deg"), full_obs.values.at("psi_deg"));
+  // no_quality_filter: the FLOAT epochs do not restart the window, so its first window is earlier
+  const Event nqf_obs = first_obs(run(MethodId::NoQualityFilter));
+  EXPECT_LT(nqf_obs.t_s, full_obs.t_s);
+  // no_imu_comp: same window, different (uncompensated) pairs, so a different psi
+  const Event nic_obs = first_obs(run(MethodId::NoImuComp));
+  EXPECT_DOUBLE_EQ(nic_obs.t_s, full_obs.t_s);
+  EXPECT_NE(nic_obs.values.at("psi_deg"), full_obs.values.at("psi_deg"));
+  // winta_gil_consistent: the geometric floor and the discount make its sigma at least the paper's
+  const MethodResult cons = run(MethodId::WintaGilConsistent);
+  if (cons.winta->injections > 0) {
+    EXPECT_GE(first_obs(cons).values.at("sigma_deg"), full_obs.values.at("sigma_deg") - 1e-12);
+  } else {
+    EXPECT_GE(cons.winta->rejections.at("not_informative"), 1);
+  }
+  // decisions are counted consistently with the events
+  int obs_events = 0;
+  for (const Event& e : full.events) obs_events += e.kind == "heading_obs";
+  EXPECT_EQ(full.winta->injections, obs_events);
+  EXPECT_EQ(static_cast<int>(full.winta->injected.size()), obs_events);
+  int rejected = 0;
+  for (const auto& [reason, n] : full.winta->rejections) rejected += n;
+  EXPECT_EQ(full.winta->windows, full.winta->injections + rejected);
+}
+
+}  // namespace
+}  // namespace winta::est
