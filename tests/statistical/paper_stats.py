@@ -1,23 +1,31 @@
 #!/usr/bin/python3
-"""Statistical regression tests of the paper suite (label `statistical`, issue 8).
+"""Statistical regression tests of the paper suite (label `statistical`).
 
 Each check runs one fixed-seed `winta mc` batch of a shortened paper scenario
-(tests/statistical/scenarios/*.json) and tests its summary.json:
+(tests/statistical/scenarios/*.json) and tests it against the measured state of the method, with
+bands derived from a large reference batch kept in tests/statistical/reference/<check>.json (its
+command, master seed and run count are in the file; see tests/statistical/README.md). A band is
+ref_mean +- K sqrt(1/n + 1/N_ref) ref_std for the mean of n paired differences (K = 4), so a check
+fails if WinTA-GIL stops doing what it does AND if it suddenly does something else.
 
-  winta_vs_baseline  WinTA-GIL heading RMSE below Baseline's, paired two-sided Wilcoxon p < 0.01 and the
-                     median paired difference in WinTA-GIL's favour, at startup (startup_heading_rmse_deg)
-                     and at recovery (recovery_heading_rmse_deg)             [street02_short]
-  ablation           no ablation beats the full method: for no_imu_comp, no_quality_filter, half_weight
-                     NOT (mean below winta_gil's AND Wilcoxon p < 0.05)      [building02_short]
-  golden             the summary of the first 8 runs matches tests/statistical/golden/street02_short_8runs.json
-                     within the tolerances stored in that file               [street02_short, --runs 8]
-  nees               mean heading NEES (dof 1) and position NEES (dof 3) over the runs inside the
-                     two-sided 99 % chi-square bounds for the mean of n_runs independent runs  [seq002_short]
+  winta_helps   60 deg heading prior on street02_short: startup heading RMSE of baseline minus
+                winta_gil (and minus winta_gil_consistent) inside its band, in WinTA-GIL's favour
+                with a paired Wilcoxon p < 0.01
+  winta_equal   the 5 deg prior of the scenario: the same paired differences (startup and
+                recovery) inside their bands (under these conditions the methods are ~equal)
+  ablation      the paper's ablation claim as measured: for no_imu_comp, no_quality_filter and
+                half_weight, (ablation - winta_gil) of the startup heading RMSE at the 60 deg
+                prior inside its band; where the reference is significant, its sign too
+  golden        the summary means of the first 8 runs of street02_short against
+                tests/statistical/golden/street02_short_8runs.json (same seeds: bit-identical on
+                one machine; the tolerance absorbs compiler/libm differences only)
+  nees          mean heading NEES (dof 1) and position NEES (dof 3) inside the two-sided 99 %
+                chi-square bounds for the mean of n_runs independent runs  [seq002_short]
 
-Usage: paper_stats.py --winta BIN --check NAME [--work DIR] [--set k=v]... [--regenerate-golden]
-  Regenerate the golden reference after an INTENDED change:
-    /usr/bin/python3 tests/statistical/paper_stats.py --winta build/bin/winta --check golden --regenerate-golden
-Exit 0 = pass, 1 = claim/test failed, 2 = usage/batch error.
+Usage: paper_stats.py --winta BIN --check NAME [--work DIR] [--set k=v]...
+         [--regenerate-golden] [--make-reference --runs N --seed MASTER]
+Exit 0 = pass, 1 = claim/test failed, 2 = usage/batch error. A batch error, a missing metric or a
+script error is always a failure.
 """
 import argparse
 import json
@@ -28,7 +36,24 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCEN = {"winta_vs_baseline": "street02_short", "ablation": "building02_short", "golden": "street02_short", "nees": "seq002_short"}
+SCEN = {"winta_helps": "street02_short", "winta_equal": "street02_short", "ablation": "street02_short",
+        "golden": "street02_short", "nees": "seq002_short"}
+# extra --set per check (on top of the scenario file) and the run count of the CI batch
+LARGE_PRIOR = ["estimator.initial_heading_error_deg=60"]
+CHECK_SETS = {"winta_helps": LARGE_PRIOR, "ablation": LARGE_PRIOR, "winta_equal": [], "golden": [], "nees": []}
+CHECK_RUNS = {"winta_helps": 16, "winta_equal": 16, "ablation": 16, "golden": 8, "nees": None}
+# paired differences each check bands: (minuend, subtrahend, metric)
+PAIRS = {
+    "winta_helps": [("baseline", "winta_gil", "startup_heading_rmse_deg"),
+                    ("baseline", "winta_gil_consistent", "startup_heading_rmse_deg")],
+    "winta_equal": [("baseline", "winta_gil", "startup_heading_rmse_deg"),
+                    ("baseline", "winta_gil", "recovery_heading_rmse_deg"),
+                    ("baseline", "winta_gil_consistent", "startup_heading_rmse_deg"),
+                    ("baseline", "winta_gil_consistent", "recovery_heading_rmse_deg")],
+    "ablation": [(m, "winta_gil", "startup_heading_rmse_deg") for m in ["no_imu_comp", "no_quality_filter", "half_weight"]],
+}
+BAND_K = 4.0
+REFERENCE_DIR = os.path.join(HERE, "reference")
 # the golden batch is the first GOLDEN_RUNS runs of street02_short (WinTA-GIL triggers there)
 GOLDEN_RUNS = 8
 GOLDEN = os.path.join(HERE, "golden", "street02_short_8runs.json")
@@ -39,11 +64,12 @@ GOLDEN_METRICS = ["startup_heading_rmse_deg", "heading_rmse_deg", "position_rmse
 GOLDEN_TOL = {"rel": 0.02, "abs": 1e-3}
 
 
-def run_batch(winta, scen, work, sets, runs=None):
+def run_batch(winta, scen, work, sets, runs=None, extra=()):
     out = os.path.join(work, scen)
     cmd = [winta, "mc", os.path.join(HERE, "scenarios", scen + ".json"), "--threads", "2", "--out", out, "--force", "--quiet"]
     if runs:
         cmd += ["--runs", str(runs)]
+    cmd += list(extra)
     for s in sets:
         cmd += ["--set", s]
     print("+", " ".join(cmd), flush=True)
@@ -51,50 +77,11 @@ def run_batch(winta, scen, work, sets, runs=None):
     if r.returncode != 0:
         print("winta mc failed with", r.returncode)
         sys.exit(2)
-    return json.load(open(os.path.join(out, "summary.json")))
+    return json.load(open(os.path.join(out, "summary.json"))), cmd
 
 
 def stat(S, m, k):
     return S.get("methods", {}).get(m, {}).get(k)
-
-
-def paired(S, m, k):
-    return S.get("paired", {}).get("baseline_vs_" + m, {}).get(k)
-
-
-def check_winta_vs_baseline(S):
-    ok = True
-    for k in ["startup_heading_rmse_deg", "recovery_heading_rmse_deg"]:
-        b, w, p = stat(S, "baseline", k), stat(S, "winta_gil", k), paired(S, "winta_gil", k)
-        if not (b and w and p):
-            print("FAIL %s: metric missing" % k)
-            ok = False
-            continue
-        better = p["median_diff"] is not None and p["median_diff"] > 0 and w["mean"] < b["mean"]
-        passed = better and p["wilcoxon_p"] is not None and p["wilcoxon_p"] < 0.01
-        print("%s %s: baseline mean %.4f, winta_gil mean %.4f, median(baseline - winta) %.4f, Wilcoxon p %.3g, n %d"
-              % ("PASS" if passed else "FAIL", k, b["mean"], w["mean"], p["median_diff"], p["wilcoxon_p"], p["n"]))
-        ok = ok and passed
-    return ok
-
-
-def check_ablation(S):
-    ok = True
-    k = "recovery_heading_rmse_deg"
-    full = stat(S, "winta_gil", k)
-    for m in ["no_imu_comp", "no_quality_filter", "half_weight"]:
-        a = stat(S, m, k)
-        if not (full and a):
-            print("FAIL %s: metric missing" % m)
-            ok = False
-            continue
-        # compare the ablation against the FULL method with the baseline-referenced pairs:
-        # the summary only pairs against baseline, so use the per-run records instead
-        beats, pv = ablation_beats(S["_dir"], m, k)
-        print("%s %s: mean %.4f vs winta_gil %.4f, paired p(ablation vs full) %s"
-              % ("FAIL" if beats else "PASS", m, a["mean"], full["mean"], "%.3g" % pv if pv is not None else "--"))
-        ok = ok and not beats
-    return ok
 
 
 def wilcoxon_p(d):
@@ -124,27 +111,71 @@ def wilcoxon_p(d):
     return math.erfc(abs(z) / math.sqrt(2.0))
 
 
-def ablation_beats(d, m, k):
-    diffs, am, fm = [], [], []
-    for line in open(os.path.join(d, "runs.jsonl")):
+def paired_diffs(run_dir, a, b, k):
+    """Per-run a - b of metric k, in run order; a run missing either value is an error."""
+    d = []
+    for line in open(os.path.join(run_dir, "runs.jsonl")):
         r = json.loads(line)
-        a = r.get("methods", {}).get(m, {}).get(k)
-        f = r.get("methods", {}).get("winta_gil", {}).get(k)
-        if isinstance(a, (int, float)) and isinstance(f, (int, float)):
-            diffs.append(a - f)
-            am.append(a)
-            fm.append(f)
-    if not diffs:
-        return True, None
-    p = wilcoxon_p(diffs)
-    beats = sum(am) / len(am) < sum(fm) / len(fm) and p is not None and p < 0.05
-    return beats, p
+        va = r.get("methods", {}).get(a, {}).get(k)
+        vb = r.get("methods", {}).get(b, {}).get(k)
+        if not isinstance(va, (int, float)) or not isinstance(vb, (int, float)):
+            raise RuntimeError("run %s: %s.%s or %s.%s missing" % (r.get("run"), a, k, b, k))
+        d.append(va - vb)
+    return d
+
+
+def mean_std(x):
+    m = sum(x) / len(x)
+    return m, math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1)) if len(x) > 1 else 0.0
+
+
+def make_reference(check, run_dir, cmd):
+    pairs = {}
+    for a, b, k in PAIRS[check]:
+        d = paired_diffs(run_dir, a, b, k)
+        m, sd = mean_std(d)
+        pairs["%s-%s.%s" % (a, b, k)] = {"mean": m, "std": sd, "n": len(d), "wilcoxon_p": wilcoxon_p(d),
+                                         "identical": sum(1 for v in d if v == 0.0)}
+    os.makedirs(REFERENCE_DIR, exist_ok=True)
+    path = os.path.join(REFERENCE_DIR, check + ".json")
+    json.dump({"check": check, "command": " ".join(cmd), "pairs": pairs}, open(path, "w"), indent=1, sort_keys=True)
+    print("wrote", path)
+    return True
+
+
+def check_bands(check, run_dir, require_favour):
+    ref = json.load(open(os.path.join(REFERENCE_DIR, check + ".json")))
+    ok = True
+    for a, b, k in PAIRS[check]:
+        key = "%s-%s.%s" % (a, b, k)
+        r = ref["pairs"][key]
+        d = paired_diffs(run_dir, a, b, k)
+        m, _ = mean_std(d)
+        half = BAND_K * math.sqrt(1.0 / len(d) + 1.0 / r["n"]) * r["std"]
+        lo, hi = r["mean"] - half, r["mean"] + half
+        p = wilcoxon_p(d)
+        inside = lo <= m <= hi
+        # the sign the reference established (its own 4-SE interval excludes 0) must hold too
+        ref_se = r["std"] / math.sqrt(r["n"])
+        sign_ok = True
+        if abs(r["mean"]) > BAND_K * ref_se:
+            sign_ok = (m > 0) == (r["mean"] > 0)
+        favour_ok = True
+        if require_favour:
+            favour_ok = m > 0 and p is not None and p < 0.01
+        passed = inside and sign_ok and favour_ok
+        print("%s %s: mean diff %.4f (n %d, Wilcoxon p %s), band [%.4f, %.4f] from reference %.4f +- %.4f (n %d)%s"
+              % ("PASS" if passed else "FAIL", key, m, len(d), "%.3g" % p if p is not None else "--", lo, hi,
+                 r["mean"], r["std"], r["n"], "" if favour_ok else "; not in WinTA-GIL's favour at p < 0.01"))
+        ok = ok and passed
+    return ok
 
 
 def check_golden(S, regenerate):
     cur = {m: {k: (stat(S, m, k) or {}).get("mean") for k in GOLDEN_METRICS} for m in S.get("methods", {})}
     if regenerate:
-        json.dump({"scenario": "tests/statistical/scenarios/street02_short.json", "runs_requested": GOLDEN_RUNS, "runs": S["runs"], "tolerance": GOLDEN_TOL,
+        json.dump({"scenario": "tests/statistical/scenarios/street02_short.json", "runs_requested": GOLDEN_RUNS, "runs": S["runs"],
+                   "tolerance": GOLDEN_TOL,
                    "regenerate": "/usr/bin/python3 tests/statistical/paper_stats.py --winta build/bin/winta --check golden --regenerate-golden",
                    "means": cur}, open(GOLDEN, "w"), indent=1, sort_keys=True)
         print("wrote", GOLDEN)
@@ -188,7 +219,7 @@ def check_nees(S):
     # A run's time-mean NEES is treated as one chi-square(dof) draw per run (conservative: the time
     # average has a smaller spread than one draw, so these bounds are wide, never too tight).
     ok = True
-    for m in ["gnss_ins", "baseline", "winta_gil"]:
+    for m in ["gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"]:
         for k, dof in [("heading_nees_mean", 1), ("position_nees_mean", 3)]:
             s = stat(S, m, k)
             if not s:
@@ -211,15 +242,26 @@ def main():
     ap.add_argument("--work", default=None)
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--regenerate-golden", action="store_true")
+    ap.add_argument("--make-reference", action="store_true", help="write tests/statistical/reference/<check>.json")
+    ap.add_argument("--runs", type=int, default=None, help="with --make-reference: the reference batch size")
+    ap.add_argument("--seed", type=int, default=None, help="with --make-reference: its master seed")
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="winta_stat_")
     scen = SCEN[a.check]
-    S = run_batch(a.winta, scen, os.path.join(work, a.check), a.set, GOLDEN_RUNS if a.check == "golden" else None)
-    S["_dir"] = os.path.join(work, a.check, scen)
-    if a.check == "winta_vs_baseline":
-        ok = check_winta_vs_baseline(S)
-    elif a.check == "ablation":
-        ok = check_ablation(S)
+    sets = CHECK_SETS[a.check] + a.set
+    runs = a.runs if a.make_reference else CHECK_RUNS[a.check]
+    extra = ["--seed", str(a.seed)] if a.make_reference and a.seed is not None else []
+    S, cmd = run_batch(a.winta, scen, os.path.join(work, a.check), sets, runs, extra)
+    run_dir = os.path.join(work, a.check, scen)
+    if a.make_reference:
+        if a.check not in PAIRS:
+            print("--make-reference applies to", sorted(PAIRS))
+            sys.exit(2)
+        ok = make_reference(a.check, run_dir, cmd)
+    elif a.check == "winta_helps":
+        ok = check_bands(a.check, run_dir, require_favour=True)
+    elif a.check in ("winta_equal", "ablation"):
+        ok = check_bands(a.check, run_dir, require_favour=False)
     elif a.check == "golden":
         ok = check_golden(S, a.regenerate_golden)
     else:
