@@ -23,6 +23,7 @@ std::vector<std::string> InitOptions::validate() const {
   positive(static_onset_sigma, "static_onset_sigma");
   positive(static_gnss_sigma_factor, "static_gnss_sigma_factor");
   if (!(static_gnss_motion_floor_m >= 0.0)) bad.push_back("static_gnss_motion_floor_m must be >= 0");
+  if (!(static_tilt_ambiguity_deg >= 0.0)) bad.push_back("static_tilt_ambiguity_deg must be >= 0");
   if (!(min_static_s >= 0.0)) bad.push_back("min_static_s must be >= 0");
   positive(unlevelled_roll_pitch_sigma_deg, "unlevelled_roll_pitch_sigma_deg");
   positive(moving_roll_pitch_sigma_deg, "moving_roll_pitch_sigma_deg");
@@ -129,7 +130,7 @@ LevelledStart start_in_motion(const LocalNedFrame& frame, const std::vector<ImuS
     s.x0.t_s = al.t_s;
     s.x0.q_n_b = al.q_n_b;
     s.x0.v_n_mps = al.v_n_mps;
-    s.roll_pitch_sigma_deg = o.moving_roll_pitch_sigma_deg;
+    s.roll_pitch_sigma_deg = al.roll_pitch_sigma_rad * kRadToDeg;
     s.yaw_sigma_rad = al.yaw_sigma_rad;
     s.note = why_not_static + "; in-motion alignment at the third GNSS epoch, GNSS acceleration " +
              std::to_string(al.a_n_mps2.norm()) + " m/s^2 removed" + (al.yaw_from_course ? ", yaw from the GNSS course" : "");

@@ -29,6 +29,10 @@ struct InitOptions {
   // max(floor, factor * combined horizontal sigma) shows motion.
   double static_gnss_sigma_factor = 3.0;   // [-]. Default 3.
   double static_gnss_motion_floor_m = 0.02;  // displacement always tolerated [m]. Default 0.02.
+  // A GNSS epoch confirms a standstill only if it also rules out a level vehicle accelerating
+  // with the IMU's horizontal specific force, unless that acceleration would tilt the levelling
+  // by less than this [deg]. Default 0.2.
+  double static_tilt_ambiguity_deg = 0.2;
   double min_static_s = 1.0;               // shorter static starts are not used for levelling [s]. Default 1.0.
   bool init_gyro_bias = true;              // gyro bias = static gyro mean - C_b_n omega_ie. Default true.
   GnssStatus min_first_fix_status = GnssStatus::Single;  // worst status accepted for the initial position. Default Single.

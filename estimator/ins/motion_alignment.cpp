@@ -1,5 +1,6 @@
 #include "estimator/ins/motion_alignment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -9,8 +10,7 @@
 
 namespace winta::est {
 
-std::pair<double, double> level_in_motion(const Eigen::Vector3d& f_b, const Eigen::Vector3d& a_n,
-                                          const Eigen::Vector3d& g_n, double yaw) {
+std::pair<double, double> level_in_motion(const Eigen::Vector3d& f_b, const Eigen::Vector3d& a_n, double yaw) {
   // fixed point of  f_b - C_b_n a_n = -C_b_n g_n: the gravity part of f levels the attitude, and
   // the attitude rotates a_n into b; a_n << g, so each pass shrinks the error by ~|a|/g
   auto [roll, pitch] = level_from_specific_force(f_b);
@@ -87,6 +87,16 @@ MotionAlignment align_in_motion(const LocalNedFrame& frame, const std::vector<Im
   const double T0 = g1.t_s - g0.t_s, T1 = g2.t_s - g1.t_s;
   const Eigen::Vector3d v01 = (g1.p_n_m - g0.p_n_m) / T0, v12 = (g2.p_n_m - g1.p_n_m) / T1;
   al.a_n_mps2 = (v12 - v01) / (0.5 * (T0 + T1));
+  // the second difference a = c0 p0 + c1 p1 + c2 p2 carries the GNSS noise as a tilt of ~sigma_a / g
+  const double c0 = 2.0 / ((T0 + T1) * T0), c2 = 2.0 / ((T0 + T1) * T1), c1 = -(c0 + c2);
+  auto sh = [](const GnssSample& g) { return std::max(g.sigma_ned_m.x(), g.sigma_ned_m.y()); };
+  const double sigma_a = std::hypot(std::hypot(c0 * sh(g0), c1 * sh(g1)), c2 * sh(g2));
+  const double tilt_sigma = std::atan2(sigma_a, 9.8);
+  al.roll_pitch_sigma_rad = std::max(o.moving_roll_pitch_sigma_deg * kDegToRad, tilt_sigma);
+  if (!(al.roll_pitch_sigma_rad < o.unlevelled_roll_pitch_sigma_deg * kDegToRad)) {
+    al.reason = "GNSS too coarse for the in-motion levelling (tilt sigma " + std::to_string(tilt_sigma * kRadToDeg) + " deg)";
+    return al;
+  }
   const Eigen::Vector3d v_mean = (g2.p_n_m - g0.p_n_m) / (T0 + T1);
   const NavFrameRates rates = nav_frame_rates(frame, g1.p_n_m, v_mean);
   // f = C_b_n (a - g + 2 w_ie x v): the Coriolis term joins the kinematic acceleration
@@ -99,7 +109,7 @@ MotionAlignment align_in_motion(const LocalNedFrame& frame, const std::vector<Im
   const double speed = al.v_n_mps.head<2>().norm();
   al.yaw_from_course = o.heading_from_course && speed >= o.course_min_speed_mps;
   for (int pass = 0; pass < (al.yaw_from_course ? 3 : 1); ++pass) {
-    const auto [roll, pitch] = level_in_motion(rf.f_b0, a_eff, rates.g_n_mps2, yaw0);
+    const auto [roll, pitch] = level_in_motion(rf.f_b0, a_eff, yaw0);
     al.q_n_b = (quat_from_euler(roll, pitch, yaw0) * rf.q_b0_b2).normalized();
     if (al.yaw_from_course)  // body x along the velocity at t2: shift the start yaw by the miss
       yaw0 += wrap_pi(std::atan2(al.v_n_mps.y(), al.v_n_mps.x()) - yaw_from_quat(al.q_n_b));

@@ -26,12 +26,15 @@ struct MotionAlignment {
   Eigen::Vector3d v_n_mps = Eigen::Vector3d::Zero();          // antenna velocity at t_s (lever-arm rate neglected)
   Eigen::Vector3d a_n_mps2 = Eigen::Vector3d::Zero();         // GNSS mean acceleration the levelling removed
   double yaw_sigma_rad = 0.0;          // the yaw's 1-sigma (the prior's, or the course's)
+  double roll_pitch_sigma_rad = 0.0;   // max(moving_roll_pitch_sigma_deg, the GNSS noise's tilt sigma_a / g)
   bool yaw_from_course = false;
 };
 
-// Roll and pitch [rad] of R_n_b for a known yaw from f_b = C_b_n (a_n - g_n), a_n and g_n in n.
+// Roll and pitch [rad] of R_n_b for a known yaw from f_b = C_b_n (a_n - g_n), a_n in n and
+// g_n = (0, 0, g) (normal gravity has no horizontal part in the local NED frame; only its
+// direction matters to the levelling).
 std::pair<double, double> level_in_motion(const Eigen::Vector3d& f_b_mps2, const Eigen::Vector3d& a_n_mps2,
-                                          const Eigen::Vector3d& g_n_mps2, double yaw_rad);
+                                          double yaw_rad);
 
 // i0: the first usable epoch; yaw_prior_rad / sigma: the body yaw at gnss[i0].t_s;
 // gyro_bias: removed from the gyro while rotating the specific force (zero if unknown).

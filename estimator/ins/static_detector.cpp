@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/rotation.h"
+
 namespace winta::est {
 namespace {
 
@@ -41,30 +43,38 @@ struct WindowSums {
   }
 };
 
-// Time from which GNSS no longer confirms a standstill: +inf if every epoch agrees with the
-// first one; the last agreeing epoch before the first one that moved; or -inf when already the
-// second epoch moved (no standstill was ever confirmed).
-double gnss_static_limit_s(const std::vector<GnssSample>& gnss, double t_max_s, const InitOptions& o,
-                           bool* checked, double* t_moved_s) {
+// What the GNSS epochs inside the IMU's static span say (math.md, "Initialization" 1). An epoch
+// disproves the standstill if the antenna moved beyond its tolerance; it confirms it only if it
+// also rules out the one motion the IMU cannot tell from a standstill: a level vehicle
+// accelerating from rest with the horizontal specific force a_alt, whose displacement from
+// t_begin is a_alt t^2 / 2 (or if that motion would tilt the levelling by less than the
+// ambiguity tolerance).
+struct GnssVerdict {
+  bool checked = false;       // at least one usable epoch in the span
+  double t_moved_s = std::numeric_limits<double>::infinity();  // first epoch that disproved it
+  double t_confirmed_s = -std::numeric_limits<double>::infinity();  // last epoch that confirmed it
+};
+
+GnssVerdict gnss_verdict(const std::vector<GnssSample>& gnss, double t_begin_s, double t_max_s, double a_alt_mps2,
+                         const InitOptions& o) {
+  GnssVerdict v;
   const GnssSample* ref = nullptr;
-  const GnssSample* last_agree = nullptr;
-  *checked = false;
-  *t_moved_s = std::numeric_limits<double>::infinity();
+  const bool harmless = std::atan2(a_alt_mps2, kGravityNominal) < o.static_tilt_ambiguity_deg * kDegToRad;
   for (const auto& g : gnss) {
     if (g.status == GnssStatus::None || !g.p_n_m.allFinite() || !g.sigma_ned_m.allFinite()) continue;
     if (g.t_s > t_max_s) break;
-    *checked = true;
+    v.checked = true;
     if (!ref) { ref = &g; continue; }
     const double s_ref = std::max(ref->sigma_ned_m.x(), ref->sigma_ned_m.y());
     const double s_g = std::max(g.sigma_ned_m.x(), g.sigma_ned_m.y());
     const double tol = std::max(o.static_gnss_motion_floor_m, o.static_gnss_sigma_factor * std::hypot(s_ref, s_g));
-    if ((g.p_n_m - ref->p_n_m).head<2>().norm() > tol) {
-      *t_moved_s = g.t_s;
-      return last_agree ? last_agree->t_s : -std::numeric_limits<double>::infinity();
-    }
-    last_agree = &g;
+    const double d = (g.p_n_m - ref->p_n_m).head<2>().norm();
+    if (d > tol) { v.t_moved_s = g.t_s; return v; }
+    const double t1 = g.t_s - t_begin_s, t0 = ref->t_s - t_begin_s;
+    const double d_motion = 0.5 * a_alt_mps2 * (t1 * t1 - t0 * t0);
+    if (harmless || std::abs(d - d_motion) > tol) v.t_confirmed_s = g.t_s;
   }
-  return std::numeric_limits<double>::infinity();
+  return v;
 }
 
 }  // namespace
@@ -133,13 +143,23 @@ StaticStart detect_static_start(const std::vector<ImuSample>& imu, const std::ve
     if (T > 0) end = refine_motion_onset(imu, end, fail_k, sf / T, sw / T, std::max(sigma_f, f_std_max / o.static_noise_ratio),
                                          std::max(sigma_w, w_std_max / o.static_noise_ratio), o);
   }
-  // 3. GNSS must not contradict it: the antenna stays put within its sigma
+  // 3. GNSS must not contradict it and, where it can, must confirm it
   const double t_imu_end = end > 0 ? imu[end - 1].t_s : st.t_begin_s;
-  double t_moved = 0.0;
-  const double limit = gnss_static_limit_s(gnss, t_imu_end, o, &st.gnss_checked, &t_moved);
-  if (limit < t_imu_end && t_moved <= t_imu_end) {
-    // the IMU missed motion the antenna shows: keep only what GNSS confirmed
+  Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
+  double T_span = 0.0;
+  for (std::size_t k = 0; k < end; ++k) { f_mean += imu[k].dvel_b_mps; T_span += imu[k].dt_s; }
+  if (T_span > 0) f_mean /= T_span;
+  const GnssVerdict gv = gnss_verdict(gnss, st.t_begin_s, t_imu_end, f_mean.head<2>().norm(), o);
+  st.gnss_checked = gv.checked;
+  double limit = std::numeric_limits<double>::infinity();
+  if (gv.t_moved_s <= t_imu_end) {  // the IMU missed motion the antenna shows
+    limit = gv.t_confirmed_s;
     st.end_reason = std::isinf(limit) ? "gnss_unconfirmed" : "gnss";
+  } else if (gv.checked && std::isinf(gv.t_confirmed_s)) {  // GNSS too coarse to tell
+    limit = gv.t_confirmed_s;
+    st.end_reason = "gnss_ambiguous";
+  }
+  if (limit < t_imu_end) {
     std::size_t k = 0;
     while (k < end && imu[k].t_s <= limit + 1e-9) ++k;
     end = k;

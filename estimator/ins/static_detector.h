@@ -29,7 +29,8 @@ struct StaticStart {
   int num_samples = 0;
   // what ended it: "imu" (the IMU statistics), "gnss" (the antenna moved while the IMU saw
   // nothing, e.g. a constant acceleration from the first sample), "gnss_unconfirmed" (the first
-  // two GNSS epochs already disagree: no standstill is confirmed) or "end_of_data"
+  // two GNSS epochs already disagree: no standstill is confirmed), "gnss_ambiguous" (GNSS too
+  // coarse to rule out an acceleration that looks like a tilt: no standstill) or "end_of_data"
   std::string end_reason;
   bool gnss_checked = false;   // at least one GNSS epoch fell inside the IMU's static span
 };

@@ -275,6 +275,7 @@ void bind_init(Binder& b, est::InitOptions& o) {
   b.field("static_onset_sigma", o.static_onset_sigma, kPos, "sigmas from the static mean that start the motion (onset to the sample) [-]");
   b.field("static_gnss_sigma_factor", o.static_gnss_sigma_factor, kPos, "GNSS displacement beyond this many combined sigmas shows motion [-]");
   b.field("static_gnss_motion_floor_m", o.static_gnss_motion_floor_m, kNonNeg, "GNSS displacement always tolerated as static [m]");
+  b.field("static_tilt_ambiguity_deg", o.static_tilt_ambiguity_deg, kNonNeg, "GNSS must rule out an acceleration tilting the levelling by more than this [deg]");
   b.field("min_static_s", o.min_static_s, kNonNeg, "minimum static start used for levelling [s]");
   b.field("moving_roll_pitch_sigma_deg", o.moving_roll_pitch_sigma_deg, kPos, "roll/pitch sigma of the in-motion alignment [deg]");
   b.field("unlevelled_roll_pitch_sigma_deg", o.unlevelled_roll_pitch_sigma_deg, kPos, "roll/pitch sigma without any levelling [deg]");

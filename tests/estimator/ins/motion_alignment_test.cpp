@@ -19,7 +19,7 @@ TEST(MotionAlignment, LevelInMotionInvertsTheSpecificForceModel) {
       for (const Eigen::Vector3d& a : {Eigen::Vector3d(2.0, -1.0, 0.1), Eigen::Vector3d(-3.0, 0.5, 0.0)}) {
         const double yaw = 2.1;
         const Eigen::Matrix3d C_b_n = quat_from_euler(roll, pitch, yaw).toRotationMatrix().transpose();
-        const auto [r, p] = level_in_motion(C_b_n * (a - g), a, g, yaw);
+        const auto [r, p] = level_in_motion(C_b_n * (a - g), a, yaw);
         EXPECT_NEAR(r, roll, 1e-9);
         EXPECT_NEAR(p, pitch, 1e-9);
         // the static formula on the same force is off by about atan(|a| / g)
