@@ -4,6 +4,7 @@ add_library(winta_ins STATIC
   error_state_ekf.cpp
   initialization.cpp
   covariance_utils.cpp
+  nhc_update.cpp
 )
 winta_target_defaults(winta_ins)
 target_link_libraries(winta_ins PUBLIC winta_core Eigen3::Eigen)

@@ -8,6 +8,7 @@
 
 #include "core/rotation.h"
 #include "estimator/ins/error_state_ekf.h"
+#include "estimator/ins/nhc_update.h"
 #include "estimator/methods/lio_velocity_covariance.h"
 #include "estimator/methods/methods_internal.h"
 #include "estimator/winta/winta_gil.h"
@@ -30,21 +31,6 @@ double status_scale(const EstimatorOptions& o, GnssStatus s) {
     case GnssStatus::Dgps: return o.sigma_scale_dgps;
     default: return o.sigma_scale_single;
   }
-}
-
-// Non-holonomic constraint: body lateral and vertical velocity are zero (a land vehicle neither
-// slides sideways nor leaves the road). v_b = C^T v: H rows 1-2 of [C^T (V), C^T [v x] (PHI)],
-// the same linearisation as ErrorStateEkf::update_body_velocity, without the forward row.
-UpdateResult update_nhc(ErrorStateEkf& ekf, double sigma_mps) {
-  const NavState& x = ekf.nav();
-  const Eigen::Matrix3d Ct = x.q_n_b.toRotationMatrix().transpose();
-  const Eigen::Vector3d v_b = Ct * x.v_n_mps;
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, ekf.dim());
-  H.block<2, 3>(0, V_ID) = Ct.bottomRows<2>();
-  H.block<2, 3>(0, PHI_ID) = (Ct * skew(x.v_n_mps)).bottomRows<2>();
-  const Eigen::VectorXd y = -v_b.tail<2>();
-  const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(2, 2) * sigma_mps * sigma_mps;
-  return ekf.update(y, H, R);
 }
 
 PoseSample pose_from(const ErrorStateEkf& ekf) {
