@@ -2,7 +2,8 @@ winta_add_gtest(NAME app_scenario_tests LABEL unit
   SOURCES scenario_document_test.cpp scenario_test.cpp
   LIBS winta_app)
 
-# Replay of real logs (issue 6, H9). The real-log test skips when ../shared/data/real is absent.
+# Replay of real logs (issue 6, H9). The real-log tests skip when ../shared/data/real is absent, and
+# fail instead with CI=true (tests/support/real_data.h).
 winta_add_gtest(NAME app_replay_tests LABEL integration
   SOURCES replay_test.cpp
   LIBS winta_app)

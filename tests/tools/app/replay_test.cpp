@@ -8,6 +8,7 @@
 #include "app/replay.h"
 #include "app/replay_description.h"
 #include "app/scenario_error.h"
+#include "support/real_data.h"
 
 namespace winta::app {
 namespace {
@@ -81,8 +82,8 @@ constexpr double kMaxHeadingRmsDeg = 1.0;
 
 TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
   ReplayDescription d = load_replay_description(kCar);
-  if (!std::filesystem::exists(d.source.imu) || !std::filesystem::exists(d.source.gnss_pos))
-    GTEST_SKIP() << "real log not present (" << d.source.imu << "): ../shared/data/real is not available here";
+  WINTA_REQUIRE_REAL_DATA(std::filesystem::exists(d.source.imu) && std::filesystem::exists(d.source.gnss_pos),
+                          "real log not present (" << d.source.imu << "): ../shared/data/real is not available here");
   d.estimator.methods = {"gnss_only", "gnss_ins", "baseline"};
   const ReplayResult r = execute_replay(d);
   EXPECT_GT(r.data.imu.size(), 50000u);
@@ -122,8 +123,8 @@ TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
 // drifts tens of metres (measured 61 m with session 1's noise, ~90 m with the consistent noise).
 TEST(ReplayRealCar, WithoutNhcTheOutageDriftIsTiltDominated) {
   ReplayDescription d = load_replay_description(kCar);
-  if (!std::filesystem::exists(d.source.imu) || !std::filesystem::exists(d.source.gnss_pos))
-    GTEST_SKIP() << "real log not present (" << d.source.imu << "): ../shared/data/real is not available here";
+  WINTA_REQUIRE_REAL_DATA(std::filesystem::exists(d.source.imu) && std::filesystem::exists(d.source.gnss_pos),
+                          "real log not present (" << d.source.imu << "): ../shared/data/real is not available here");
   d.estimator.methods = {"gnss_ins"};
   d.estimator.options.nhc_sigma_mps = 0.0;
   const ReplayResult r = execute_replay(d);

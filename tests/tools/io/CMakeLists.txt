@@ -1,5 +1,6 @@
 # winta_io tests: format round trips, known-value parses, bad input (InputError with the right
-# line), crash-safe output, and the real car log (skipped when ../shared/data/real is absent).
+# line), crash-safe output, and the real car log (skipped when ../shared/data/real is absent; a
+# failure with CI=true, tests/support/real_data.h).
 winta_add_gtest(NAME io_tests LABEL unit
   SOURCES atomic_file_test.cpp kfgins_test.cpp pcd_test.cpp pcd_directory_test.cpp rtklib_pos_test.cpp rtklibexplorer_log_test.cpp tum_test.cpp
   LIBS winta_io)

@@ -11,6 +11,7 @@
 
 #include "core/rotation.h"
 #include "io/rtklib_tag.h"
+#include "support/real_data.h"
 #include "io/text_parse.h"
 #include "io_test_util.h"
 
@@ -26,9 +27,10 @@ std::string real_dir() {
 bool have_car_data() { return std::filesystem::exists(real_dir() + "/drive_0708/imu_1934.csv"); }
 
 #define SKIP_WITHOUT_DATA()                                                                             \
-  if (!have_car_data())                                                                                \
-    GTEST_SKIP() << "real car log not found at " << real_dir()                                          \
-                 << " (set WINTA_REAL_DATA_DIR to the folder holding rtklibexplorer-gnss-imu/)"
+  WINTA_REQUIRE_REAL_DATA(have_car_data(), "real car log not found at "                                   \
+                                               << real_dir()                                             \
+                                               << " (set WINTA_REAL_DATA_DIR to the folder holding "      \
+                                                  "rtklibexplorer-gnss-imu/)")
 
 // Loaded once: the whole file set takes ~0.1 s to parse.
 const RealLog& car_log() {
@@ -210,7 +212,7 @@ TEST(RealCarLog, MountingRotationLevelsForwardAcceleration) {
 
 TEST(RealWalkLog, TruncatedEndsAndClockMatchTheReadme) {
   SKIP_WITHOUT_DATA();
-  if (!std::filesystem::exists(real_dir() + "/walk_0827/imu_1730.csv")) GTEST_SKIP() << "walk log absent";
+  WINTA_REQUIRE_REAL_DATA(std::filesystem::exists(real_dir() + "/walk_0827/imu_1730.csv"), "walk log absent");
   const RealLog walk = read_rtklibexplorer_log(walk_log_options(real_dir()));
   EXPECT_EQ(walk.gnss.size(), 536u);
   EXPECT_EQ(walk.imu_lines, 20457u);
