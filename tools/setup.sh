@@ -11,10 +11,13 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libeigen3-dev libceres-dev libmujoco-dev libqhull-dev libembree-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libcli11-dev libpcg-cpp-dev
-  python3-matplotlib python3-numpy
-  # reliability (issue 9): clang + libFuzzer runtime for tools/fuzz.sh (the `fuzz` preset), and
+  python3 python3-matplotlib python3-numpy
+  # reliability (issue 9): clang + libFuzzer runtime for tools/fuzz.sh (the `fuzz` preset), clang's
+  # OpenMP (libomp-dev: the project's find_package(OpenMP) fails under clang without it), and
   # llvm-symbolizer for readable sanitizer stack traces (the `asan` preset builds with gcc)
-  clang libclang-rt-dev llvm
+  clang libclang-rt-dev libomp-dev llvm
+  # MPI (-DWINTA_MPI=ON, mpirun): CI builds with it and runs cli_mpi_mc (tools/test.sh)
+  libopenmpi-dev openmpi-bin
 )
 
 if [[ "${WINTA_SKIP_APT:-0}" != "1" ]]; then
