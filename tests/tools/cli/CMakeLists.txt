@@ -47,6 +47,15 @@ add_test(NAME cli_stress_scenarios
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_stress_scenarios PROPERTIES LABELS integration TIMEOUT 900)
 
+# Black-box mutational fuzzing of `winta validate` (fuzz/fuzz_cli.py): the real binary end to end,
+# including the route-in-world check that fuzz_scenario_loader leaves out; a fixed seed and input
+# count, so a finding reproduces. Exit codes other than 0/2, or exit 2 without a file name, fail.
+add_test(NAME cli_fuzz_validate
+  COMMAND /usr/bin/python3 ${_cli}/fuzz/fuzz_cli.py $<TARGET_FILE:winta> ${PROJECT_SOURCE_DIR}/scenarios
+          --seed 1 --inputs 300 --seconds 240
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_fuzz_validate PROPERTIES LABELS integration TIMEOUT 300)
+
 # libFuzzer target for the scenario loader (issue 9): clang + -DWINTA_FUZZ=ON (option defined in
 # tests/tools/io), i.e. `cmake --preset fuzz`; run with `tools/fuzz.sh [seconds] scenario_loader`.
 if(WINTA_FUZZ)

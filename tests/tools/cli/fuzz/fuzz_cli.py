@@ -6,7 +6,10 @@ type swaps, random keys) and flags every input for which winta
   * exits 2 without naming the file.
 Seeded (--seed), so a finding is reproducible; failing inputs are kept in --artifacts DIR.
 
-usage: fuzz_cli.py WINTA_BINARY SCENARIOS_DIR [--seconds S] [--seed N] [--artifacts DIR]
+--inputs N stops after N inputs (a fixed seed and count make the run reproducible, as in ctest
+cli_fuzz_validate); --seconds S after S seconds, whichever comes first.
+
+usage: fuzz_cli.py WINTA_BINARY SCENARIOS_DIR [--seconds S] [--inputs N] [--seed N] [--artifacts DIR]
 """
 import os
 import random
@@ -57,6 +60,7 @@ def main():
     a = sys.argv[1:]
     winta, sdir = os.path.abspath(a[0]), os.path.abspath(a[1])
     secs = float(a[a.index("--seconds") + 1]) if "--seconds" in a else 60.0
+    max_inputs = int(a[a.index("--inputs") + 1]) if "--inputs" in a else None
     seed = int(a[a.index("--seed") + 1]) if "--seed" in a else 1
     art = a[a.index("--artifacts") + 1] if "--artifacts" in a else None
     rng = random.Random(seed)
@@ -69,9 +73,10 @@ def main():
             if f.endswith(".json"):
                 seeds.append((d, open(os.path.join(d, f)).read()))
     n, rcs, findings = 0, {}, []
-    t_end = time.time() + secs
+    t_start = time.time()
+    t_end = t_start + secs
     try:
-        while time.time() < t_end:
+        while time.time() < t_end and (max_inputs is None or n < max_inputs):
             d, text = rng.choice(seeds)
             mut = mutate(text, rng)
             path = os.path.join(d, "fuzz_input.json")
@@ -94,7 +99,10 @@ def main():
                         f.write(mut)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    print("fuzz_cli: %d inputs in %.0f s, exit codes %s, %d findings" % (n, secs, rcs, len(findings)))
+    print("fuzz_cli: %d inputs in %.0f s, exit codes %s, %d findings" % (n, time.time() - t_start, rcs, len(findings)))
+    if n == 0:
+        print("fuzz_cli: no input was run")
+        return 1
     uniq = sorted(set(re.sub(r"[0-9.e+-]{3,}", "#", f) for f in findings))
     for f in uniq[:20]:
         print("  ", f)
