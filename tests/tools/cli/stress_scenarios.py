@@ -3,8 +3,12 @@
 `winta run` and asserts
   * exit 0,
   * metrics.json parses without NaN/Infinity literals; every method that is not flagged
-    failed has finite position_rmse_m (and heading_rmse_deg where it has attitude);
-    every failed method carries a reason in events or metrics,
+    failed has position_rmse_m (and heading_rmse_deg where it has attitude), present and finite
+    (a missing metric is a failure, never a default);
+  * every failed method carries a non-empty failure_reason, the run itself (simulation) did not
+    fail, and the method failures are exactly those of EXPECTED_FAILURES with reasons
+    matching its patterns (an unexpected failure, a reason of another kind, or an expected
+    failure that no longer happens all fail the test),
   * WinTA-GIL's trigger rejected windows: counts of trigger accept=0 and reject events are
     printed, and scenarios listed in MUST_REJECT must have at least one.
 Long scenarios get a CI override (SHORTEN); run with --full to use the files as written.
@@ -15,6 +19,7 @@ import glob
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -24,6 +29,11 @@ import time
 # CI overrides for scenarios that take minutes as written (documented in scenarios/stress/README.md).
 SHORTEN = {"standstill": ["--set", "duration_s=60"],
            "long_outage": ["--set", "duration_s=90", "--set", "gnss.outages.0.duration_s=50"]}
+# Methods that fail in a stress scenario, by design of the scenario, with a regex their
+# failure_reason must match: {scenario: {method: pattern}}. Anything else flagged failed is a bug.
+EXPECTED_FAILURES = {}
+# Methods without attitude: no heading_rmse_deg.
+NO_ATTITUDE = {"gnss_only"}
 # Scenarios whose bad windows WinTA-GIL must reject (trigger accept=0 or reject events).
 MUST_REJECT = {"multipath_optimistic", "tunnel_degenerate", "standstill", "long_outage"}
 
@@ -62,22 +72,48 @@ def main():
             except ValueError as e:
                 fails.append("%s: %s" % (name, e))
                 continue
-            methods = metrics.get("methods", metrics)
+            methods = metrics.get("methods")
+            if not isinstance(methods, dict) or not methods:
+                fails.append("%s: metrics.json has no methods" % name)
+                continue
             flags = {}
             for m, v in methods.items():
                 if not isinstance(v, dict):
+                    fails.append("%s: methods.%s is not an object" % (name, m))
                     continue
-                failed = bool(v.get("failed", 0))
+                if "failed" not in v:
+                    fails.append("%s: %s has no failed flag" % (name, m))
+                failed = bool(v.get("failed", 1))
                 flags[m] = failed
-                if not failed:
-                    for key in ("position_rmse_m", "heading_rmse_deg"):
-                        x = v.get(key, 0.0)
-                        if key == "heading_rmse_deg" and m == "gnss_only":
-                            continue  # no attitude
-                        if x is None or not math.isfinite(x):
-                            fails.append("%s: %s.%s = %r but the method is not flagged failed" % (name, m, key, x))
+                if failed:
+                    reason = v.get("failure_reason")
+                    expected = EXPECTED_FAILURES.get(name, {}).get(m)
+                    if not isinstance(reason, str) or not reason.strip():
+                        fails.append("%s: %s is flagged failed without a failure_reason" % (name, m))
+                    elif expected is None:
+                        fails.append("%s: %s failed unexpectedly: %s" % (name, m, reason))
+                    elif not re.search(expected, reason):
+                        fails.append("%s: %s failed for another reason than /%s/: %s" % (name, m, expected, reason))
+                    continue
+                for key in ("position_rmse_m", "heading_rmse_deg"):
+                    if key == "heading_rmse_deg" and m in NO_ATTITUDE:
+                        continue
+                    if key not in v:
+                        fails.append("%s: %s.%s is missing" % (name, m, key))
+                        continue
+                    x = v[key]
+                    if not isinstance(x, (int, float)) or not math.isfinite(x):
+                        fails.append("%s: %s.%s = %r but the method is not flagged failed" % (name, m, key, x))
+            for m in EXPECTED_FAILURES.get(name, {}):
+                if not flags.get(m, False):
+                    fails.append("%s: %s was expected to fail (EXPECTED_FAILURES) but did not: update the test" % (name, m))
+            # the run's own status (the simulation; method failures are flagged per method above)
+            if metrics.get("status") not in ("ok", "failed"):
+                fails.append("%s: run status %r" % (name, metrics.get("status")))
+            elif metrics.get("status") == "failed":
+                fails.append("%s: the run failed: %s" % (name, metrics.get("reason") or "(no reason)"))
             accepts = rejects = trig_reject = 0
-            reasons = {}
+            reasons, solve_reasons = {}, {}
             with open(os.path.join(out, "events.jsonl")) as f:
                 for line in f:
                     e = json.loads(line)
@@ -87,16 +123,23 @@ def main():
                     if kind == "trigger" and "accept" in vals:
                         if vals["accept"] == 0:
                             trig_reject += 1
-                            why = e.get("note", "").split("reject")[-1].strip() or "?"
+                            why = e.get("note", "").split("reject")[-1].strip()
+                            if not why:
+                                fails.append("%s: WinTA-GIL trigger rejected a window at t=%s without a reason"
+                                             % (name, e.get("t_s")))
                             reasons[why] = reasons.get(why, 0) + 1
                         else:
                             accepts += 1
                     elif kind == "reject":
                         rejects += 1
+                        why = e.get("note", "").strip()
+                        if not why:
+                            fails.append("%s: WinTA-GIL reject event at t=%s without a reason" % (name, e.get("t_s")))
+                        solve_reasons[why] = solve_reasons.get(why, 0) + 1
             failed_names = [m for m, f in flags.items() if f]
-            print("%-22s %5.1f s  winta_gil windows: accepted %d, trigger-rejected %d, rejected after solve %d; "
-                  "reasons %s; failed methods %s" % (name, dt, accepts, trig_reject, rejects,
-                                                     json.dumps(reasons, sort_keys=True), failed_names or "none"))
+            print("%-22s %5.1f s  winta_gil windows: accepted %d, trigger-rejected %d %s, rejected after solve %d %s; "
+                  "failed methods %s" % (name, dt, accepts, trig_reject, json.dumps(reasons, sort_keys=True), rejects,
+                                         json.dumps(solve_reasons, sort_keys=True), failed_names or "none"))
             if name in MUST_REJECT and trig_reject + rejects == 0:
                 fails.append("%s: WinTA-GIL rejected no window" % name)
             if name == "standstill" and accepts > 0:
