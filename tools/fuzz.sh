@@ -9,6 +9,7 @@
 # build-fuzz-all/fuzz/artifacts/<target>/, logs to build-fuzz-all/fuzz/<target>.log.
 # Environment: WINTA_FUZZ_PARALLEL=N runs N targets at a time (default 1); WINTA_FUZZ_JOBS build
 # jobs (default nproc); WINTA_FUZZ_BUILD_DIR another build tree; WINTA_FUZZ_NO_BUILD=1 skips the build;
+# WINTA_FUZZ_CMAKE_ARGS extra configure arguments (e.g. a compiler launcher);
 # WINTA_FUZZ_TIMEOUT seconds one input may take before it counts as a hang (default 30: every
 # reader handles a 64 kB input in milliseconds, but a niced run on a loaded machine can stall
 # for >10 s and report a false timeout).
@@ -27,10 +28,10 @@ PARALLEL="${WINTA_FUZZ_PARALLEL:-1}"
 if [[ "${WINTA_FUZZ_NO_BUILD:-0}" != "1" ]]; then
   command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (tools/setup.sh installs clang)" >&2; exit 2; }
   if [[ "$BUILD" == "$ROOT/build-fuzz-all" ]]; then
-    cmake --preset fuzz >/dev/null
+    cmake --preset fuzz ${WINTA_FUZZ_CMAKE_ARGS:-} >/dev/null
   else
     cmake -S "$ROOT" -B "$BUILD" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWINTA_FUZZ=ON -DWINTA_BUILD_BENCHMARKS=OFF >/dev/null
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWINTA_FUZZ=ON -DWINTA_BUILD_BENCHMARKS=OFF ${WINTA_FUZZ_CMAKE_ARGS:-} >/dev/null
   fi
   cmake --build "$BUILD" -j"${WINTA_FUZZ_JOBS:-$(nproc)}" --target "${TARGETS[@]/#/fuzz_}"
 fi

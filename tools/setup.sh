@@ -18,6 +18,8 @@ PACKAGES=(
   clang libclang-rt-dev libomp-dev llvm
   # MPI (-DWINTA_MPI=ON, mpirun): CI builds with it and runs cli_mpi_mc (tools/test.sh)
   libopenmpi-dev openmpi-bin
+  # .ci/run compiles through ccache when present: a repeated CI run recompiles only what changed
+  ccache
 )
 
 if [[ "${WINTA_SKIP_APT:-0}" != "1" ]]; then
