@@ -7,6 +7,7 @@ add_library(winta_ins STATIC
   static_detector.cpp
   motion_alignment.cpp
   covariance_utils.cpp
+  nhc_update.cpp
 )
 winta_target_defaults(winta_ins)
 target_link_libraries(winta_ins PUBLIC winta_core Eigen3::Eigen)
