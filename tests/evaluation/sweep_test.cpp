@@ -50,8 +50,8 @@ TEST(Sweep, GridTable) {
 
 TEST(Sweep, StringAndBooleanParamsInTables) {
   std::vector<SweepPoint> pts;
-  pts.push_back({{{"imu.preset", "hg4930"}, {"estimator.winta.discount_reused_gnss", true}}, batch_at(1.0, 3)});
-  pts.push_back({{{"imu.preset", "bmi088"}, {"estimator.winta.discount_reused_gnss", false}}, batch_at(2.0, 3)});
+  pts.push_back({{{"imu.preset", "hg4930"}, {"estimator.winta_consistent.discount_reused_gnss", true}}, batch_at(1.0, 3)});
+  pts.push_back({{{"imu.preset", "bmi088"}, {"estimator.winta_consistent.discount_reused_gnss", false}}, batch_at(2.0, 3)});
   SweepOptions o;
   o.bootstrap.resamples = 50;
   const nlohmann::json j = make_sweep_json(pts, o);

@@ -97,9 +97,9 @@ TEST(SweepPlan, ValuesFormatLikeTheCommandLine) {
   EXPECT_EQ(format_param_value(nlohmann::json("true")), "\"true\"");  // the string, not the boolean
   EXPECT_EQ(format_param_value(nlohmann::json(false)), "false");
   const auto o = point_overrides({{"gnss.outages.0.duration_s", 4.0}, {"imu.preset", "hg4930"},
-                                  {"estimator.winta.discount_reused_gnss", false}});
+                                  {"estimator.winta_consistent.discount_reused_gnss", false}});
   ASSERT_EQ(o.size(), 3u);
-  EXPECT_EQ(o[0].pointer, "/estimator/winta/discount_reused_gnss");
+  EXPECT_EQ(o[0].pointer, "/estimator/winta_consistent/discount_reused_gnss");
   EXPECT_EQ(o[0].value, nlohmann::json(false));
   EXPECT_EQ(o[1].pointer, "/gnss/outages/0/duration_s");
   EXPECT_EQ(o[1].value, nlohmann::json(4));
@@ -109,7 +109,7 @@ TEST(SweepPlan, ValuesFormatLikeTheCommandLine) {
 TEST(SweepPoints, StringsAndBooleansAreValidatedLikeSet) {
   const ScenarioDocument doc = load_scenario_document(kScenario);
   SweepSpec spec;
-  spec.params = {"imu.preset=hg4930,bmi088", "estimator.winta.discount_reused_gnss=true,false"};
+  spec.params = {"imu.preset=hg4930,bmi088", "estimator.winta_consistent.discount_reused_gnss=true,false"};
   const auto ok = resolve_sweep_points(doc, make_sweep_plan(spec));
   ASSERT_EQ(ok.size(), 4u);
   EXPECT_EQ(ok[3].base.imu.preset, "bmi088");
@@ -117,7 +117,7 @@ TEST(SweepPoints, StringsAndBooleansAreValidatedLikeSet) {
   // a bad value exits 2 naming the point and the key, like --set
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"imu.preset=hg4930,no_such_imu", "sweep point 1"},
-      {"estimator.winta.discount_reused_gnss=yes,no", "/estimator/winta/discount_reused_gnss"}};
+      {"estimator.winta_consistent.discount_reused_gnss=yes,no", "/estimator/winta_consistent/discount_reused_gnss"}};
   for (const auto& [text, expected] : bad) {
     spec.params = {text};
     try {
@@ -131,7 +131,7 @@ TEST(SweepPoints, StringsAndBooleansAreValidatedLikeSet) {
     }
   }
   // mixed kinds are refused when the plan is made (a typo, not a value to validate)
-  spec.params = {"estimator.winta.discount_reused_gnss=true,maybe"};
+  spec.params = {"estimator.winta_consistent.discount_reused_gnss=true,maybe"};
   EXPECT_THROW(make_sweep_plan(spec), std::invalid_argument);
 }
 

@@ -9,6 +9,7 @@
     fail, and the method failures are exactly those of EXPECTED_FAILURES with reasons
     matching its patterns (an unexpected failure, a reason of another kind, or an expected
     failure that no longer happens all fail the test),
+  * in the moving-start scenarios no fused method diverged (MUST_NOT_DIVERGE),
   * WinTA-GIL's trigger rejected windows: counts of trigger accept=0 and reject events are
     printed, and scenarios listed in MUST_REJECT must have at least one.
 Long scenarios get a CI override (SHORTEN); run with --full to use the files as written.
@@ -32,6 +33,11 @@ SHORTEN = {"standstill": ["--set", "duration_s=60"],
 # Methods that fail in a stress scenario, by design of the scenario, with a regex their
 # failure_reason must match: {scenario: {method: pattern}}. Anything else flagged failed is a bug.
 EXPECTED_FAILURES = {}
+# Scenarios in which these methods must not diverge (metric "diverged", evaluation/divergence.h).
+# lio_only is not listed: winta's LIO levels itself from the first second of IMU data, as
+# FAST-LIO does, and a start in motion tilts it (estimator/docs/math.md, "Initialization").
+FUSED = {"gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"}
+MUST_NOT_DIVERGE = {"moving_start": FUSED, "moving_start_suv": FUSED}
 # Methods without attitude: no heading_rmse_deg.
 NO_ATTITUDE = {"gnss_only"}
 # Scenarios whose bad windows WinTA-GIL must reject (trigger accept=0 or reject events).
@@ -104,6 +110,13 @@ def main():
                     x = v[key]
                     if not isinstance(x, (int, float)) or not math.isfinite(x):
                         fails.append("%s: %s.%s = %r but the method is not flagged failed" % (name, m, key, x))
+            for m in sorted(MUST_NOT_DIVERGE.get(name, set())):
+                if m not in methods:
+                    fails.append("%s: %s missing (must not diverge)" % (name, m))
+                elif methods[m].get("diverged") != 0:
+                    fails.append("%s: %s diverged = %r (heading at %r s, position at %r s)"
+                                 % (name, m, methods[m].get("diverged"), methods[m].get("heading_diverged_at_s"),
+                                    methods[m].get("position_diverged_at_s")))
             for m in EXPECTED_FAILURES.get(name, {}):
                 if not flags.get(m, False):
                     fails.append("%s: %s was expected to fail (EXPECTED_FAILURES) but did not: update the test" % (name, m))
