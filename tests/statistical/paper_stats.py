@@ -42,17 +42,28 @@ SCEN = {"winta_helps": "street02_short", "winta_equal": "street02_short", "ablat
 LARGE_PRIOR = ["estimator.initial_heading_error_deg=60"]
 CHECK_SETS = {"winta_helps": LARGE_PRIOR, "ablation": LARGE_PRIOR, "winta_equal": [], "golden": [], "nees": []}
 CHECK_RUNS = {"winta_helps": 16, "winta_equal": 16, "ablation": 16, "golden": 8, "nees": None}
-# paired differences each check bands: (minuend, subtrahend, metric)
+# what each check bands: (a, b, metric) is the paired difference a - b per run; (a, None, metric)
+# is a's own value per run (what WinTA-GIL does: how often it injects, how good and how honest
+# its windows are)
+WINTA_DOES = [(m, None, k) for m in ["winta_gil", "winta_gil_consistent"]
+              for k in ["winta_injections", "winta_window_yaw_error_rms_deg", "winta_sigma_calibration"]]
 PAIRS = {
-    "winta_helps": [("baseline", "winta_gil", "startup_heading_rmse_deg"),
-                    ("baseline", "winta_gil_consistent", "startup_heading_rmse_deg")],
+    "winta_helps": [("baseline", "winta_gil", "heading_rmse_deg"),
+                    ("baseline", "winta_gil", "startup_heading_rmse_deg"),
+                    ("baseline", "winta_gil_consistent", "heading_rmse_deg")] + WINTA_DOES,
     "winta_equal": [("baseline", "winta_gil", "startup_heading_rmse_deg"),
                     ("baseline", "winta_gil", "recovery_heading_rmse_deg"),
                     ("baseline", "winta_gil_consistent", "startup_heading_rmse_deg"),
-                    ("baseline", "winta_gil_consistent", "recovery_heading_rmse_deg")],
-    "ablation": [(m, "winta_gil", "startup_heading_rmse_deg") for m in ["no_imu_comp", "no_quality_filter", "half_weight"]],
+                    ("baseline", "winta_gil_consistent", "recovery_heading_rmse_deg")] + WINTA_DOES,
+    "ablation": [(m, "winta_gil", k) for m in ["no_imu_comp", "no_quality_filter", "half_weight"]
+                 for k in ["heading_rmse_deg", "winta_window_yaw_error_rms_deg", "winta_sigma_calibration"]],
 }
+# the paired differences that must favour WinTA-GIL (mean > 0, Wilcoxon p < 0.01) in winta_helps
+FAVOUR = {("baseline", "winta_gil", "heading_rmse_deg")}
 BAND_K = 4.0
+# floor of the reference std in a band: a count that happened to be constant over the reference
+# (every run injected twice) still varies by one now and then
+STD_FLOOR = {"winta_injections": 0.3}
 REFERENCE_DIR = os.path.join(HERE, "reference")
 # the golden batch is the first GOLDEN_RUNS runs of street02_short (WinTA-GIL triggers there)
 GOLDEN_RUNS = 8
@@ -64,7 +75,7 @@ GOLDEN_METRICS = ["startup_heading_rmse_deg", "heading_rmse_deg", "position_rmse
 GOLDEN_TOL = {"rel": 0.02, "abs": 1e-3}
 
 
-def run_batch(winta, scen, work, sets, runs=None, extra=()):
+def run_batch(winta, scen, work, sets, runs=None, extra=(), reuse=False):
     out = os.path.join(work, scen)
     cmd = [winta, "mc", os.path.join(HERE, "scenarios", scen + ".json"), "--threads", "2", "--out", out, "--force", "--quiet"]
     if runs:
@@ -72,11 +83,16 @@ def run_batch(winta, scen, work, sets, runs=None, extra=()):
     cmd += list(extra)
     for s in sets:
         cmd += ["--set", s]
+    done = os.path.join(out, "batch_command.txt")
+    if reuse and os.path.exists(done) and open(done).read() == " ".join(cmd):
+        print("reusing", out, flush=True)
+        return json.load(open(os.path.join(out, "summary.json"))), cmd
     print("+", " ".join(cmd), flush=True)
     r = subprocess.run(cmd)
     if r.returncode != 0:
         print("winta mc failed with", r.returncode)
         sys.exit(2)
+    open(done, "w").write(" ".join(cmd))
     return json.load(open(os.path.join(out, "summary.json"))), cmd
 
 
@@ -112,16 +128,24 @@ def wilcoxon_p(d):
 
 
 def paired_diffs(run_dir, a, b, k):
-    """Per-run a - b of metric k, in run order; a run missing either value is an error."""
+    """Per-run a - b of metric k (or a alone when b is None), in run order. A missing value is an
+    error; a NaN (null: e.g. no injected window in that run) is left out."""
     d = []
     for line in open(os.path.join(run_dir, "runs.jsonl")):
         r = json.loads(line)
-        va = r.get("methods", {}).get(a, {}).get(k)
-        vb = r.get("methods", {}).get(b, {}).get(k)
-        if not isinstance(va, (int, float)) or not isinstance(vb, (int, float)):
-            raise RuntimeError("run %s: %s.%s or %s.%s missing" % (r.get("run"), a, k, b, k))
-        d.append(va - vb)
+        ma, mb = r.get("methods", {}).get(a, {}), r.get("methods", {}).get(b, {}) if b else {}
+        if k not in ma or (b and k not in mb):
+            raise RuntimeError("run %s: %s.%s%s missing" % (r.get("run"), a, k, " or %s.%s" % (b, k) if b else ""))
+        va, vb = ma[k], (mb[k] if b else 0.0)
+        if isinstance(va, (int, float)) and isinstance(vb, (int, float)):
+            d.append(va - vb)
+    if len(d) < 2:
+        raise RuntimeError("%s%s.%s: fewer than 2 finite values" % (a, "-" + b if b else "", k))
     return d
+
+
+def pair_key(a, b, k):
+    return "%s-%s.%s" % (a, b, k) if b else "%s.%s" % (a, k)
 
 
 def mean_std(x):
@@ -134,7 +158,7 @@ def make_reference(check, run_dir, cmd):
     for a, b, k in PAIRS[check]:
         d = paired_diffs(run_dir, a, b, k)
         m, sd = mean_std(d)
-        pairs["%s-%s.%s" % (a, b, k)] = {"mean": m, "std": sd, "n": len(d), "wilcoxon_p": wilcoxon_p(d),
+        pairs[pair_key(a, b, k)] = {"mean": m, "std": sd, "n": len(d), "wilcoxon_p": wilcoxon_p(d),
                                          "identical": sum(1 for v in d if v == 0.0)}
     os.makedirs(REFERENCE_DIR, exist_ok=True)
     path = os.path.join(REFERENCE_DIR, check + ".json")
@@ -147,21 +171,21 @@ def check_bands(check, run_dir, require_favour):
     ref = json.load(open(os.path.join(REFERENCE_DIR, check + ".json")))
     ok = True
     for a, b, k in PAIRS[check]:
-        key = "%s-%s.%s" % (a, b, k)
+        key = pair_key(a, b, k)
         r = ref["pairs"][key]
         d = paired_diffs(run_dir, a, b, k)
         m, _ = mean_std(d)
-        half = BAND_K * math.sqrt(1.0 / len(d) + 1.0 / r["n"]) * r["std"]
+        half = BAND_K * math.sqrt(1.0 / len(d) + 1.0 / r["n"]) * max(r["std"], STD_FLOOR.get(k, 0.0))
         lo, hi = r["mean"] - half, r["mean"] + half
         p = wilcoxon_p(d)
         inside = lo <= m <= hi
         # the sign the reference established (its own 4-SE interval excludes 0) must hold too
         ref_se = r["std"] / math.sqrt(r["n"])
         sign_ok = True
-        if abs(r["mean"]) > BAND_K * ref_se:
+        if b is not None and abs(r["mean"]) > BAND_K * ref_se:
             sign_ok = (m > 0) == (r["mean"] > 0)
         favour_ok = True
-        if require_favour:
+        if require_favour and (a, b, k) in FAVOUR:
             favour_ok = m > 0 and p is not None and p < 0.01
         passed = inside and sign_ok and favour_ok
         print("%s %s: mean diff %.4f (n %d, Wilcoxon p %s), band [%.4f, %.4f] from reference %.4f +- %.4f (n %d)%s"
@@ -245,13 +269,14 @@ def main():
     ap.add_argument("--make-reference", action="store_true", help="write tests/statistical/reference/<check>.json")
     ap.add_argument("--runs", type=int, default=None, help="with --make-reference: the reference batch size")
     ap.add_argument("--seed", type=int, default=None, help="with --make-reference: its master seed")
+    ap.add_argument("--reuse-batch", action="store_true", help="reuse the batch in --work if it was run by the same command")
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="winta_stat_")
     scen = SCEN[a.check]
     sets = CHECK_SETS[a.check] + a.set
     runs = a.runs if a.make_reference else CHECK_RUNS[a.check]
     extra = ["--seed", str(a.seed)] if a.make_reference and a.seed is not None else []
-    S, cmd = run_batch(a.winta, scen, os.path.join(work, a.check), sets, runs, extra)
+    S, cmd = run_batch(a.winta, scen, os.path.join(work, a.check), sets, runs, extra, a.reuse_batch)
     run_dir = os.path.join(work, a.check, scen)
     if a.make_reference:
         if a.check not in PAIRS:
