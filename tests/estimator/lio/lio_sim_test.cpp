@@ -113,10 +113,14 @@ TEST_P(LioSimCity, ShortRouteDriftWithinBound) {
   ASSERT_GT(r.scans, 300);
   EXPECT_TRUE(r.finite);
   ASSERT_GT(r.distance_m, 100.0);
-  // Target 0.5 % of distance and 0.5 deg per 500 m; on a short route we ask for 1 % / 0.5 deg.
-  EXPECT_LT(r.pos_err_m / r.distance_m, 0.01);
-  EXPECT_LT(r.max_pos_err_m / r.distance_m, 0.01);
-  EXPECT_LT(std::abs(r.yaw_err_deg), 0.5);
+  // Bounds at ~3x the measured drift of this fixed-seed 184 m route, so that a LIO that drifts
+  // several times more fails (measured: Mid-360 final 0.007 m, max 0.052 m, yaw -0.007 deg;
+  // VLP-16 final 0.020 m, max 0.142 m, yaw -0.001 deg). The yaw bound is floored at 0.05 deg: the
+  // measured yaw errors are at the level of the run-to-run noise.
+  const bool mid360 = GetParam() == sim::LidarModel::Mid360;
+  EXPECT_LT(r.pos_err_m, mid360 ? 0.021 : 0.060);
+  EXPECT_LT(r.max_pos_err_m, mid360 ? 0.16 : 0.43);
+  EXPECT_LT(std::abs(r.yaw_err_deg), 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, LioSimCity, ::testing::Values(sim::LidarModel::Mid360, sim::LidarModel::Vlp16),
