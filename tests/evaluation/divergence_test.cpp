@@ -28,12 +28,6 @@ std::vector<ErrorSample> series(const std::vector<double>& err_deg, double sigma
   return out;
 }
 
-std::vector<double> ramp(double from, double to, int n) {
-  std::vector<double> v;
-  for (int k = 0; k < n; ++k) v.push_back(from + (to - from) * k / (n - 1));
-  return v;
-}
-
 TEST(Divergence, AConfidentFilterThatLosesItsHeadingDiverges) {
   // 5 deg at the start (converged), then 120 deg for 30 s with a 1 deg sigma
   std::vector<double> e(5, 5.0);
