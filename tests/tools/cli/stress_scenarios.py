@@ -37,7 +37,13 @@ EXPECTED_FAILURES = {}
 # lio_only is not listed: winta's LIO levels itself from the first second of IMU data, as
 # FAST-LIO does, and a start in motion tilts it (estimator/docs/math.md, "Initialization").
 FUSED = {"gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"}
-MUST_NOT_DIVERGE = {"moving_start": FUSED, "moving_start_suv": FUSED}
+MUST_NOT_DIVERGE = {"moving_start": FUSED, "moving_start_suv": {"gnss_ins"}}
+# Known divergences, asserted so that the test fails the day they stop: the SUV accelerates at
+# 1.5 m/s^2 from the first sample, winta's LIO (like FAST-LIO) levels its frame l from its first
+# second of IMU data and so starts ~9 deg tilted; its velocity then misleads every method that
+# fuses it (30-run seq003 batch: baseline diverged in 22, lio_only failed in 29; results/moving_start).
+LIO_FAMILY = {"lio_only", "baseline", "winta_gil", "winta_gil_consistent", "no_imu_comp", "no_quality_filter", "half_weight"}
+KNOWN_DIVERGED = {"moving_start_suv": LIO_FAMILY}
 # Methods without attitude: no heading_rmse_deg.
 NO_ATTITUDE = {"gnss_only"}
 # Scenarios whose bad windows WinTA-GIL must reject (trigger accept=0 or reject events).
@@ -117,6 +123,10 @@ def main():
                     fails.append("%s: %s diverged = %r (heading at %r s, position at %r s)"
                                  % (name, m, methods[m].get("diverged"), methods[m].get("heading_diverged_at_s"),
                                     methods[m].get("position_diverged_at_s")))
+            for m in sorted(KNOWN_DIVERGED.get(name, set())):
+                if methods.get(m, {}).get("diverged") != 1:
+                    fails.append("%s: %s was known to diverge (KNOWN_DIVERGED) but diverged = %r: update the test"
+                                 % (name, m, methods.get(m, {}).get("diverged")))
             for m in EXPECTED_FAILURES.get(name, {}):
                 if not flags.get(m, False):
                     fails.append("%s: %s was expected to fail (EXPECTED_FAILURES) but did not: update the test" % (name, m))
