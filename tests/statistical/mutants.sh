@@ -7,7 +7,7 @@ set -uo pipefail
 cd "$(dirname "$0")/../.."
 WINTA=${1:-build/bin/winta}
 PY=/usr/bin/python3
-CHECKS=(winta_helps winta_equal ablation golden nees)
+read -r -a CHECKS <<<"${MUTANT_CHECKS:-winta_helps winta_equal ablation golden nees}"
 WORK=${WORK:-/tmp/winta_mutants}
 mkdir -p "$WORK"
 
