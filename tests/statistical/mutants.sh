@@ -3,6 +3,7 @@
 # must make at least one paper_stats.py check fail. Configuration mutants go through --set;
 # source mutants are applied to a copy of the tree, built in its own directory, and reverted.
 #   tests/statistical/mutants.sh [build/bin/winta]        prints one table row per mutant
+#   MUTANT_CHECKS="winta_helps golden" MUTANT_SOURCE=0 ... a subset of checks, no source mutants
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 WINTA=${1:-build/bin/winta}
@@ -43,6 +44,7 @@ source_mutant() {  # source_mutant NAME SED_EXPR FILE
      cmake --build build -j2 --target winta > "$WORK/$name.build.log" 2>&1) || { echo "| $name | build failed | - |"; return; }
   run_checks "$name" "$dir/build/bin/winta"
 }
+[[ "${MUTANT_SOURCE:-1}" == "1" ]] || exit 0  # MUTANT_SOURCE=0: configuration mutants only
 source_mutant ablation_mapping_swapped \
   's/if (id == MethodId::NoImuComp) wo.imu_compensation = false;/if (id == MethodId::HalfWeight) wo.imu_compensation = false;/; s/if (id == MethodId::HalfWeight) wo.injection_weight = 0.5;/if (id == MethodId::NoImuComp) wo.injection_weight = 0.5;/' \
   estimator/methods/fused_methods.cpp
