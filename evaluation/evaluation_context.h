@@ -29,6 +29,10 @@ struct EvaluationContext {
   // [start, end] [s] intervals when GNSS was unavailable (sorted, disjoint; see gnss_outages.h);
   // end = +inf for an outage that lasts to the end of the data (no recovery then).
   std::vector<std::pair<double, double>> gnss_outages_s;
+  // The same, counting any usable solution (SINGLE and better) as available: recovery from the
+  // first epoch back, where gnss_outages_s (FIX by default) gives it from the first FIX back.
+  // Empty = not derived (the first-epoch recovery metrics are then absent).
+  std::vector<std::pair<double, double>> gnss_gaps_any_s;
   EvaluationOptions opts;
 };
 

@@ -235,6 +235,26 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
     }
   }
 
+  // recovery from the first epoch of any status back (the default recovery is from the first FIX)
+  if (!ctx.gnss_gaps_any_s.empty()) {
+    Rms rec_heading, rec_pos;
+    const std::vector<TimeWindow> gaps = merge_windows(ctx.gnss_gaps_any_s);
+    for (std::size_t k = 0; k < gaps.size(); ++k) {
+      if (!std::isfinite(gaps[k].second)) continue;
+      double t_stop = gaps[k].second + o.recovery_window_s;
+      if (k + 1 < gaps.size()) t_stop = std::min(t_stop, gaps[k + 1].first);
+      const WindowRms w = window_rms(errors, gaps[k].second, t_stop);
+      rec_pos.sum_sq += w.position_m.sum_sq;
+      rec_pos.n += w.position_m.n;
+      rec_heading.sum_sq += w.heading_deg.sum_sq;
+      rec_heading.n += w.heading_deg.n;
+    }
+    if (rec_pos.n > 0) {
+      v["recovery_first_epoch_position_rmse_m"] = rec_pos.value();
+      if (has_attitude) v["recovery_first_epoch_heading_rmse_deg"] = rec_heading.value();
+    }
+  }
+
   // divergence: lost track without knowing it (divergence.h); the run's metrics stay as they are
   {
     const Divergence dp = position_divergence(errors, onset, o.divergence);

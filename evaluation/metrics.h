@@ -6,6 +6,9 @@
 //   recovery_heading_rmse_deg, recovery_position_rmse_m (all recovery windows pooled)
 //   recovery_<i>_heading_rmse_deg, recovery_<i>_position_rmse_m, recovery_<i>_position_jump_m (i = 1..)
 //   recovery_position_jump_m  (largest jump over all recoveries)
+//   recovery_first_epoch_heading_rmse_deg, recovery_first_epoch_position_rmse_m (the recovery
+//     windows from the first usable epoch of any status back; the recovery_* above start at the
+//     first epoch at evaluation.outage_min_status, FIX by default)
 //   convergence_time_s / _0p5_s / _1_s and converged / converged_0p5 / converged_1 (0/1)
 //   heading_nees_mean, position_nees_mean (only if the trajectory carries covariances)
 //   outage_max_drift_m, outage_rms_drift_m (3-D position error during outages)

@@ -259,3 +259,27 @@ TEST(RunEvaluation, OneRecordPerRunWithMethodFailuresInReason) {
 
 }  // namespace
 }  // namespace winta::eval
+
+namespace winta::eval {
+namespace {
+
+TEST(Metrics, RecoveryFromTheFirstEpochBackAndFromTheFirstFix) {
+  // GNSS lost at 20 s; a FLOAT solution is back at 30 s, FIX at 40 s. Heading error 2 deg while
+  // FLOAT ([30, 40)), 0 after: the FIX recovery window [40, 70) sees none of it, the first-epoch
+  // window [30, 60) sees 10 of its 30 s.
+  const TruthTrajectory truth = make_truth();
+  EvaluationContext ctx;
+  ctx.opts.recovery_window_s = 30.0;
+  ctx.gnss_outages_s = {{20.0, 40.0}};
+  ctx.gnss_gaps_any_s = {{20.0, 30.0}};
+  const auto err = [](double t) { return t >= 30.0 && t < 40.0 ? 2.0 : 0.0; };
+  const MethodMetrics m = evaluate_trajectory(make_est(truth, kZeroP, err), truth, ctx);
+  EXPECT_NEAR(m.values.at("recovery_heading_rmse_deg"), 0.0, 1e-9);
+  EXPECT_NEAR(m.values.at("recovery_first_epoch_heading_rmse_deg"), 2.0 * std::sqrt(80.0 / 240.0), 1e-9);
+  // not derived: absent
+  ctx.gnss_gaps_any_s.clear();
+  EXPECT_EQ(evaluate_trajectory(make_est(truth, kZeroP, err), truth, ctx).values.count("recovery_first_epoch_heading_rmse_deg"), 0u);
+}
+
+}  // namespace
+}  // namespace winta::eval

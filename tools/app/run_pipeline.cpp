@@ -132,6 +132,9 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
   eval::GnssOutageOptions outage_opts = s.evaluation.outages;
   outage_opts.rate_hz = s.gnss.rate_hz;
   r.eval_context.gnss_outages_s = eval::derive_gnss_outages(r.gnss, outage_opts);
+  eval::GnssOutageOptions any_opts = outage_opts;
+  any_opts.min_status = GnssStatus::Single;
+  r.eval_context.gnss_gaps_any_s = eval::derive_gnss_outages(r.gnss, any_opts);
 
   for (const auto& name : selected_methods(s)) {
     MethodRun m;
