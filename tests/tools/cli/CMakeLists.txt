@@ -69,9 +69,10 @@ if(WINTA_FUZZ)
     tools/app/scenario.cpp tools/app/scenario_bindings.cpp
     sim/imu/imu_options.cpp sim/gnss/gnss_options.cpp sim/lidar/lidar_options.cpp
     estimator/ins/error_state_ekf.cpp estimator/ins/initialization.cpp estimator/ins/strapdown.cpp
+    estimator/ins/static_detector.cpp estimator/ins/motion_alignment.cpp
     estimator/ins/covariance_utils.cpp estimator/lio/lio_options.cpp
     estimator/methods/estimator_options.cpp estimator/methods/method_id.cpp estimator/winta/winta_options.cpp
-    evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/error_series.cpp)
+    evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/divergence.cpp evaluation/error_series.cpp)
   list(TRANSFORM _loader_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_scenario_loader fuzz/fuzz_scenario_loader.cpp ${_loader_sources})
   winta_target_defaults(fuzz_scenario_loader)
