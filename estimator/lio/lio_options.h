@@ -61,12 +61,9 @@ struct LioOptions {
   double research_trans_m = 0.05;      // [m] ... or more than this since the last search; default 0.05
   double converge_rot_rad = 1e-4;      // [rad] iteration converged below this rotation step; default 1e-4
   double converge_trans_m = 1e-3;      // [m] ... and below this translation step; default 1e-3
-  // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan. The correspondence search
-  // costs ~0.9 us per point here, so the cap sets most of the LIO's cost. Measured (session 3, drift in
-  // % of distance, 800 / 1000 / 600 points): `winta bench lio` default 0.042 / 0.040 / 0.042, street canyon
-  // 0.015 / 0.037 / 0.015, building02 0.017 / 0.012 / 0.006, street02 0.056 / 0.030 / 0.036, seq001 (Mid-70)
-  // 1.45 / 1.48 / 1.42; the >= 500 m routes of tests/estimator/lio (LIO_SIM_LONG=1) VLP-16 street canyon
-  // 0.389 / 0.415 / 0.539 -- 600 broke the 0.5 % target there, so 800. 3000 was no better than 1000 (session 2).
+  // FAST-LIO2 / Faster-LIO register ~1-2 k downsampled points per scan; the correspondence search
+  // is most of the LIO's cost, so this cap sets it. 800 is the smallest that keeps the >= 500 m
+  // VLP-16 street canyon under 0.5 % drift (the measured trade-off: estimator/lio/README.md).
   int max_registration_points = 800;   // [-] evenly thinned to at most this many for the update (0 = all); default 800
   double point_sigma_m = 0.05;         // [m] std of one point-to-plane residual; default 0.05
   // Both thresholds are sums over the registered points (an "effective number of points" along the

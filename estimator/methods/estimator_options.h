@@ -58,10 +58,10 @@ struct EstimatorOptions {
   // The update's covariance is the LIO's own velocity covariance rotated into the body, with its
   // eigenvalues floored at this sigma^2 (lio_velocity_covariance.h). Default 0.05.
   double lio_velocity_sigma_mps = 0.05;    // floor of the per-axis sigma of the LIO body velocity R_l_b^T v_l [m/s].
-  bool lio_velocity_use_covariance = true; // use the LIO's velocity covariance (false: the floor alone, as before). Default true.
+  bool lio_velocity_use_covariance = true; // use the LIO's velocity covariance (false: the floor alone). Default true.
   // The velocity error's correlation time: the LIO's covariance is multiplied by
   // (1 + rho) / (1 - rho), rho = exp(-dt / tau), dt the interval since the previous LIO update,
-  // before the floor (lio_velocity_covariance.h); 0 = off (white, as in session 2) [s]. Default 1:
+  // before the floor (lio_velocity_covariance.h); 0 = off (white) [s]. Default 1:
   // the measured integrated autocorrelation of the LIO velocity error is 20-46 outputs at 10 Hz on
   // seq001 (tau ~ 1-2.3 s), 4-50 elsewhere (math.md, "LIO covariances").
   double lio_velocity_correlation_s = 1.0;

@@ -74,7 +74,7 @@ TEST(ReplayDescription, RoundTripThroughResolvedJson) {
 // Bounds from the real log (scenarios/replay/README.md, tools/app/replay_notes.md): gnss_ins over
 // the 30 s outage at t = 100-130 s (braking + two 90 deg turns) with the bundled tuning (consistent
 // noise, NHC 0.1 m/s) measured 2.55 m max / 1.04 m rms drift, and body yaw minus GNSS course
-// 0.17 deg rms over 1559 fast epochs. Without the NHC it is 61 m / 1.3 deg (session 1: 63.7 m).
+// 0.17 deg rms over 1559 fast epochs. Without the NHC it is 61 m / 1.3 deg.
 // The bounds catch regressions: a lost NHC, a wrong IMU mounting (yaw off by 180 deg: 280 m) or
 // clock (1.24 s off: 167 m).
 constexpr double kMaxOutageDriftM = 10.0;
@@ -120,7 +120,7 @@ TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
 }
 
 // The NHC is what bounds the drift on this log (replay_notes.md): without it the same outage
-// drifts tens of metres (measured 61 m with session 1's noise, ~90 m with the consistent noise).
+// drifts tens of metres (measured ~90 m with the consistent noise model).
 TEST(ReplayRealCar, WithoutNhcTheOutageDriftIsTiltDominated) {
   ReplayDescription d = load_replay_description(kCar);
   WINTA_REQUIRE_REAL_DATA(std::filesystem::exists(d.source.imu) && std::filesystem::exists(d.source.gnss_pos),
