@@ -20,6 +20,18 @@ Rates rates_of(const ImuSample& s) {
   return r;
 }
 
+// Mean specific force and rate of the first `end` samples (the candidate standstill), and its length.
+struct ImuMeans {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+  double T = 0.0;
+};
+ImuMeans imu_means(const std::vector<ImuSample>& imu, std::size_t end) {
+  ImuMeans m;
+  for (std::size_t k = 0; k < end; ++k) { m.f += imu[k].dvel_b_mps; m.w += imu[k].dtheta_b_rad; m.T += imu[k].dt_s; }
+  if (m.T > 0) { m.f /= m.T; m.w /= m.T; }
+  return m;
+}
+
 // Running sums over a sliding window of IMU samples.
 struct WindowSums {
   Eigen::Vector3d dtheta = Eigen::Vector3d::Zero(), dvel = Eigen::Vector3d::Zero();
@@ -137,19 +149,13 @@ StaticStart detect_static_start(const std::vector<ImuSample>& imu, const std::ve
   }
   // 2. the onset inside the failing window, to the sample, against the static part's own mean
   if (st.end_reason == "imu" && end > 0) {
-    Eigen::Vector3d sf = Eigen::Vector3d::Zero(), sw = Eigen::Vector3d::Zero();
-    double T = 0.0;
-    for (std::size_t k = 0; k < end; ++k) { sf += imu[k].dvel_b_mps; sw += imu[k].dtheta_b_rad; T += imu[k].dt_s; }
-    if (T > 0) end = refine_motion_onset(imu, end, fail_k, sf / T, sw / T, std::max(sigma_f, f_std_max / o.static_noise_ratio),
-                                         std::max(sigma_w, w_std_max / o.static_noise_ratio), o);
+    const ImuMeans m = imu_means(imu, end);
+    if (m.T > 0) end = refine_motion_onset(imu, end, fail_k, m.f, m.w, std::max(sigma_f, f_std_max / o.static_noise_ratio),
+                                           std::max(sigma_w, w_std_max / o.static_noise_ratio), o);
   }
   // 3. GNSS must not contradict it and, where it can, must confirm it
   const double t_imu_end = end > 0 ? imu[end - 1].t_s : st.t_begin_s;
-  Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
-  double T_span = 0.0;
-  for (std::size_t k = 0; k < end; ++k) { f_mean += imu[k].dvel_b_mps; T_span += imu[k].dt_s; }
-  if (T_span > 0) f_mean /= T_span;
-  const GnssVerdict gv = gnss_verdict(gnss, st.t_begin_s, t_imu_end, f_mean.head<2>().norm(), o);
+  const GnssVerdict gv = gnss_verdict(gnss, st.t_begin_s, t_imu_end, imu_means(imu, end).f.head<2>().norm(), o);
   st.gnss_checked = gv.checked;
   double limit = std::numeric_limits<double>::infinity();
   if (gv.t_moved_s <= t_imu_end) {  // the IMU missed motion the antenna shows
@@ -164,13 +170,12 @@ StaticStart detect_static_start(const std::vector<ImuSample>& imu, const std::ve
     while (k < end && imu[k].t_s <= limit + 1e-9) ++k;
     end = k;
   }
-  Eigen::Vector3d sw = Eigen::Vector3d::Zero(), sv = Eigen::Vector3d::Zero();
-  double T = 0.0;
-  for (std::size_t k = 0; k < end; ++k) { sw += imu[k].dtheta_b_rad; sv += imu[k].dvel_b_mps; T += imu[k].dt_s; }
+  const ImuMeans m = imu_means(imu, end);
   st.num_samples = static_cast<int>(end);
   st.t_end_s = end > 0 ? imu[end - 1].t_s : st.t_begin_s;
-  if (T > 0) { st.mean_omega_b_rad_s = sw / T; st.mean_f_b_mps2 = sv / T; }
-  st.found = T > 0 && (st.t_end_s - st.t_begin_s) >= o.min_static_s;
+  st.mean_omega_b_rad_s = m.w;
+  st.mean_f_b_mps2 = m.f;
+  st.found = m.T > 0 && (st.t_end_s - st.t_begin_s) >= o.min_static_s;
   return st;
 }
 
