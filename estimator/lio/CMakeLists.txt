@@ -6,6 +6,7 @@ add_library(winta_lio STATIC
   plane_fit.cpp
   imu_propagator.cpp
   static_initializer.cpp
+  gravity_levelling.cpp
   scan_deskew.cpp
   iterated_update.cpp
   lidar_inertial_odometry.cpp

@@ -11,6 +11,7 @@ LioState boxplus(const LioState& x, const LioErrorVector& dx) {
   y.v_l_mps += dx.segment<3>(kVel);
   y.bg_rad_s += dx.segment<3>(kBg);
   y.ba_mps2 += dx.segment<3>(kBa);
+  y.g_l_mps2 += dx.segment<3>(kGrav);
   return y;
 }
 
@@ -21,6 +22,7 @@ LioErrorVector boxminus(const LioState& x, const LioState& y) {
   d.segment<3>(kVel) = x.v_l_mps - y.v_l_mps;
   d.segment<3>(kBg) = x.bg_rad_s - y.bg_rad_s;
   d.segment<3>(kBa) = x.ba_mps2 - y.ba_mps2;
+  d.segment<3>(kGrav) = x.g_l_mps2 - y.g_l_mps2;
   return d;
 }
 
@@ -53,6 +55,7 @@ void propagate_step(const LioOptions& opt, const Eigen::Vector3d& dtheta_b_rad, 
   F.block<3, 3>(kPos, kVel) = Eigen::Matrix3d::Identity() * dt_s;
   F.block<3, 3>(kVel, kRot) = -R0 * skew(dv);
   F.block<3, 3>(kVel, kBa) = -R0 * dt_s;
+  F.block<3, 3>(kVel, kGrav) = Eigen::Matrix3d::Identity() * dt_s;  // gravity is constant in l: no process noise
   LioCovariance Q = LioCovariance::Zero();
   const double qg = opt.gyro_noise_rad_s_rthz * opt.gyro_noise_rad_s_rthz * dt_s;
   const double qa = opt.accel_noise_mps2_rthz * opt.accel_noise_mps2_rthz * dt_s;

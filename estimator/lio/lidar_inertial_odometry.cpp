@@ -2,9 +2,11 @@
 #include "estimator/lio/thread_cpu_clock.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "estimator/lio/gravity_levelling.h"
 #include "estimator/lio/scan_deskew.h"
 
 namespace winta::est {
@@ -21,6 +23,18 @@ const LioOptions& checked(const LioOptions& o) {
     throw std::runtime_error(msg);
   }
   return o;
+}
+
+// Upper quantile of chi-square(k) at tail probability alpha, Wilson-Hilferty (within ~1 % for k >= 3).
+double chi_square_quantile(int k, double alpha) {
+  // z of the standard normal at 1 - alpha, by bisection on the complementary error function
+  double lo = 0.0, hi = 10.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(mid / std::sqrt(2.0)) > alpha ? lo : hi) = mid;
+  }
+  const double z = 0.5 * (lo + hi), a = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - a + z * std::sqrt(a), 3);
 }
 
 VoxelMapOptions map_options(const LioOptions& o) {
@@ -64,9 +78,15 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   x_.P.diagonal().segment<3>(kRot) << opt_.init_sigma_rot_rad * opt_.init_sigma_rot_rad,
       opt_.init_sigma_rot_rad * opt_.init_sigma_rot_rad, 1e-8;
   x_.P.diagonal().segment<3>(kPos).setConstant(1e-8);
-  x_.P.diagonal().segment<3>(kVel).setConstant(opt_.init_sigma_vel_mps * opt_.init_sigma_vel_mps);
+  // At an assumed standstill the velocity is 0 and the levelling errs only by the accelerometer
+  // bias (tilt ~ b_a / g, which the b_a prior already carries): the gravity direction is given the
+  // same sigma. After motion was seen, velocity and levelling are guesses (static_initializer.h).
+  const double s_ba = opt_.init_sigma_accel_bias_mps2;
   x_.P.diagonal().segment<3>(kBg).setConstant(opt_.init_sigma_gyro_bias_rad_s * opt_.init_sigma_gyro_bias_rad_s);
-  x_.P.diagonal().segment<3>(kBa).setConstant(opt_.init_sigma_accel_bias_mps2 * opt_.init_sigma_accel_bias_mps2);
+  x_.P.diagonal().segment<3>(kBa).setConstant(s_ba * s_ba);
+  set_motion_priors(r.standstill_assumed ? opt_.init_sigma_vel_mps : opt_.init_moving_sigma_vel_mps,
+                    r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
+  standstill_checks_left_ = r.standstill_assumed ? opt_.standstill_check_scans : 0;
   last_imu_used_ = ImuSample{};
   last_imu_used_.t_s = r.t_s;
   last_imu_used_.dt_s = 0.01;
@@ -75,6 +95,39 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   last_imu_used_.dvel_b_mps = -r.R_l_b.transpose() * x_.g_l_mps2 * last_imu_used_.dt_s;
   p_last_prune_l_m_.setZero();
   initialized_ = true;
+}
+
+void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2) {
+  // Velocity and gravity made independent of the rest with these sigmas; gravity's norm keeps the
+  // accelerometer bias's sigma.
+  const int blocks[] = {kVel, kGrav};
+  for (int b : blocks) {
+    x_.P.block<3, kStateDim>(b, 0).setZero();
+    x_.P.block<kStateDim, 3>(0, b).setZero();
+  }
+  const double s_ba = opt_.init_sigma_accel_bias_mps2;
+  x_.P.diagonal().segment<3>(kVel).setConstant(sigma_vel_mps * sigma_vel_mps);
+  x_.P.diagonal().segment<3>(kGrav) << sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2,
+      sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba;
+}
+
+// The first registrations after an assumed standstill test it: at rest the scans do not move, so
+// the position corrections, normalized by their predicted covariance, sum to a chi-square with
+// 3 dof per scan. Beyond its (1 - standstill_check_alpha) quantile (and 2 cm in the last scan) the
+// standstill is refuted - the start was a constant acceleration or velocity the IMU could not see -
+// and velocity and gravity get the moving-start priors from here on (the map keeps its tilt,
+// which the gravity state can now take up).
+void LidarInertialOdometry::check_standstill(const Eigen::Vector3d& p_pred, const Eigen::Matrix3d& P_pred) {
+  if (standstill_checks_left_ <= 0) return;
+  --standstill_checks_left_;
+  const Eigen::Vector3d dp = x_.p_l_m - p_pred;
+  standstill_nis_ += dp.dot(P_pred.ldlt().solve(dp));
+  standstill_dof_ += 3;
+  if (dp.norm() < 0.02 || standstill_nis_ < chi_square_quantile(standstill_dof_, opt_.standstill_check_alpha)) return;
+  standstill_checks_left_ = 0;
+  standstill_refuted_ = true;
+  const double g = x_.g_l_mps2.norm();
+  set_motion_priors(opt_.init_moving_sigma_vel_mps, g * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
 }
 
 std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& scan) {
@@ -100,6 +153,8 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
   timings_.raw_points += deskewed.size();
   timings_.used_points += points_b.size();
 
+  const Eigen::Vector3d p_pred = x_.p_l_m;
+  const Eigen::Matrix3d P_pred = x_.P.block<3, 3>(kPos, kPos);
   UpdateReport rep;
   if (map_.empty()) {
     // First scan: it becomes the map; the pose stays the levelled start pose.
@@ -117,6 +172,7 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
     }
   }
   last_update_ = rep;
+  if (!rep.degenerate && rep.iterations > 0) check_standstill(p_pred, P_pred);
 
   t0 = Clock::now();
   std::vector<Eigen::Vector3f> points_l(points_b.size());
@@ -134,16 +190,16 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
 }
 
 OdometrySample LidarInertialOdometry::make_output(const UpdateReport& rep) const {
+  // Reported in the level frame l' that the gravity estimate gives (gravity_levelling.h).
+  const LevelledOutput lv = levelled_output(x_);
   OdometrySample o;
   o.t_s = x_.t_s;
-  o.p_l_m = x_.p_l_m;
-  o.q_l_b = Eigen::Quaterniond(x_.R_l_b).normalized();
-  o.v_l_mps = x_.v_l_mps;
-  // Rotation error is a body-frame perturbation in the filter; report it as a small angle in l.
-  Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Identity();
-  J.topLeftCorner<3, 3>() = x_.R_l_b;
-  o.cov_pose = J * x_.P.topLeftCorner<6, 6>() * J.transpose();
-  o.cov_vel_l = x_.P.block<3, 3>(kVel, kVel);  // dv is already in l
+  o.p_l_m = lv.p_lp_m;
+  o.q_l_b = Eigen::Quaterniond(lv.R_lp_b).normalized();
+  o.v_l_mps = lv.v_lp_mps;
+  const Eigen::Matrix<double, 9, 9> cov = lv.J * x_.P * lv.J.transpose();
+  o.cov_pose = cov.topLeftCorner<6, 6>();
+  o.cov_vel_l = cov.bottomRightCorner<3, 3>();
   o.degeneracy_min_eig = rep.min_eig_translation;
   o.degenerate = rep.degenerate;
   return o;

@@ -43,10 +43,14 @@ class LidarInertialOdometry {
   const LioState& state() const { return x_; }
   const UpdateReport& last_update() const { return last_update_; }
   const VoxelHashMap& map() const { return map_; }
+  // The start was taken for a standstill and the first registrations refuted it (check_standstill).
+  bool standstill_refuted() const { return standstill_refuted_; }
 
  private:
   void initialize(const StaticInitResult& r);
   OdometrySample make_output(const UpdateReport& rep) const;
+  void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2);
+  void check_standstill(const Eigen::Vector3d& p_pred, const Eigen::Matrix3d& P_pred);
 
   LioOptions opt_;
   Mounting mounting_;
@@ -63,6 +67,10 @@ class LidarInertialOdometry {
   Eigen::Vector3d p_last_prune_l_m_ = Eigen::Vector3d::Zero();
   UpdateReport last_update_;
   LioTimings timings_;
+  int standstill_checks_left_ = 0;
+  bool standstill_refuted_ = false;
+  double standstill_nis_ = 0.0;  // sum of the checked position corrections' NIS
+  int standstill_dof_ = 0;
 };
 
 }  // namespace winta::est

@@ -12,6 +12,8 @@ std::vector<std::string> LioOptions::validate() const {
        "init_min_duration_s must be in (0, init_static_duration_s]");
   need(init_gyro_motion_rad_s > 0, "init_gyro_motion_rad_s must be > 0");
   need(init_accel_motion_mps2 > 0, "init_accel_motion_mps2 must be > 0");
+  need(init_trend_window_s > 0 && 2.0 * init_trend_window_s <= init_static_duration_s,
+       "init_trend_window_s must be in (0, init_static_duration_s / 2]");
   need(min_range_m >= 0 && max_range_m > min_range_m, "min_range_m/max_range_m must satisfy 0 <= min < max");
   need(point_stride >= 1, "point_stride must be >= 1");
   need(scan_voxel_m > 0, "scan_voxel_m must be > 0");
@@ -43,6 +45,11 @@ std::vector<std::string> LioOptions::validate() const {
   need(accel_bias_rw_mps3_rthz >= 0, "accel_bias_rw_mps3_rthz must be >= 0");
   need(init_sigma_rot_rad > 0, "init_sigma_rot_rad must be > 0");
   need(init_sigma_vel_mps > 0, "init_sigma_vel_mps must be > 0");
+  need(standstill_check_scans >= 0, "standstill_check_scans must be >= 0");
+  need(standstill_check_alpha > 0 && standstill_check_alpha < 0.5, "standstill_check_alpha must be in (0, 0.5)");
+  need(init_moving_sigma_vel_mps > 0, "init_moving_sigma_vel_mps must be > 0");
+  need(init_moving_sigma_gravity_tilt_rad > 0 && init_moving_sigma_gravity_tilt_rad < 1.0,
+       "init_moving_sigma_gravity_tilt_rad must be in (0, 1)");
   need(init_sigma_gyro_bias_rad_s > 0, "init_sigma_gyro_bias_rad_s must be > 0");
   need(init_sigma_accel_bias_mps2 > 0, "init_sigma_accel_bias_mps2 must be > 0");
   return bad;

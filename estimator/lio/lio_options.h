@@ -20,7 +20,8 @@ struct LioOptions {
   double init_static_duration_s = 1.0;    // [s] static IMU data that completes the init; default 1.0
   double init_min_duration_s = 0.3;       // [s] if motion starts earlier, init on at least this much; default 0.3
   double init_gyro_motion_rad_s = 0.03;   // [rad/s] |omega| above this counts as motion; default 0.03
-  double init_accel_motion_mps2 = 0.3;    // [m/s^2] ||f| - mean| above this counts as motion; default 0.3
+  double init_accel_motion_mps2 = 0.3;    // [m/s^2] |f - window mean| above this counts as motion; default 0.3
+  double init_trend_window_s = 0.2;       // [s] means compared by the trend test (static_initializer.h); default 0.2
 
   // --- scan preprocessing ---
   double min_range_m = 1.0;     // [m] drop points closer than this (vehicle body, noise); default 1.0
@@ -83,9 +84,16 @@ struct LioOptions {
 
   // --- initial state uncertainty ---
   double init_sigma_rot_rad = 0.01;     // [rad] roll/pitch (yaw is 0 by definition of l); default 0.01
-  double init_sigma_vel_mps = 0.05;     // [m/s] velocity; default 0.05
+  double init_sigma_vel_mps = 0.05;     // [m/s] velocity at an assumed standstill; default 0.05
   double init_sigma_gyro_bias_rad_s = 1e-3;  // [rad/s] residual gyro bias; default 1e-3
   double init_sigma_accel_bias_mps2 = 0.05;  // [m/s^2] accel bias; default 0.05
+  // --- the start is not a standstill (static_initializer.h: motion seen before the window, or the
+  // first registrations refute it): it may be a constant velocity or acceleration the IMU cannot
+  // see, so the start velocity 0 and the levelling are guesses ---
+  int standstill_check_scans = 5;       // registrations after an assumed standstill that test it; default 5
+  double standstill_check_alpha = 1e-4;  // [-] false-refutation probability of the chi-square test; default 1e-4
+  double init_moving_sigma_vel_mps = 3.0;           // [m/s] velocity; default 3
+  double init_moving_sigma_gravity_tilt_rad = 0.2;  // [rad] gravity direction (atan(a/g), a <= 2 m/s^2); default 0.2
 
   // Names every field that is out of range; empty when the options are usable.
   std::vector<std::string> validate() const;

@@ -1,7 +1,11 @@
 #pragma once
-// State of the LIO's error-state Kalman filter. Nominal state in the local frame l
-// (gravity-aligned, z down, yaw 0 and origin at the start body pose); the error state uses a
-// right (body-frame) rotation perturbation: R = R_hat * Exp(dtheta).
+// State of the LIO's error-state Kalman filter. Nominal state in the local frame l (z down, yaw 0
+// and origin at the start body pose, levelled from the accelerometers at the start); the error
+// state uses a right (body-frame) rotation perturbation: R = R_hat * Exp(dtheta).
+// Gravity in l is a state, as in FAST-LIO2: l is fixed by the map the first scan builds, so an
+// initialization over an unseen acceleration (a moving start) leaves l tilted against true
+// gravity by about atan(a/g); with gravity estimated the filter stays consistent with its map,
+// and the output is re-levelled by the estimate (lidar_inertial_odometry.h, math.md).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -14,7 +18,8 @@ enum LioStateIndex : int {
   kVel = 6,     // dv in l [m/s]
   kBg = 9,      // gyro bias [rad/s]
   kBa = 12,     // accel bias [m/s^2]
-  kStateDim = 15,
+  kGrav = 15,   // gravity in l [m/s^2], additive (its norm is left free: the vertical position pins it)
+  kStateDim = 18,
 };
 
 using LioCovariance = Eigen::Matrix<double, kStateDim, kStateDim>;
@@ -27,7 +32,7 @@ struct LioState {
   Eigen::Vector3d v_l_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d bg_rad_s = Eigen::Vector3d::Zero();
   Eigen::Vector3d ba_mps2 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d g_l_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);  // fixed after levelling (down-positive)
+  Eigen::Vector3d g_l_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);  // gravity in l (down-positive), estimated
   LioCovariance P = LioCovariance::Identity() * 1e-6;
 };
 

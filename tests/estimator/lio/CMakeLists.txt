@@ -3,7 +3,7 @@ winta_target_defaults(winta_lio_test_scene)
 target_link_libraries(winta_lio_test_scene PUBLIC winta_core Eigen3::Eigen)
 
 winta_add_gtest(NAME lio_unit_tests LABEL unit
-  SOURCES lio_map_test.cpp lio_filter_test.cpp lio_odometry_test.cpp
+  SOURCES lio_map_test.cpp lio_filter_test.cpp lio_odometry_test.cpp gravity_levelling_test.cpp
   LIBS winta_lio winta_lio_test_scene)
 
 # On the simulator's streams (needs the sim parts).

@@ -71,6 +71,34 @@ TEST(StaticInitializer, MotionBeforeMinimumRestartsThenShortWindowIsAccepted) {
   EXPECT_NEAR(r->t_s, (k - 1) * dt, 1e-9);
 }
 
+// A start that accelerates from the first sample, so slowly (0.4 m/s^2 per second) that no single
+// sample leaves the per-sample bound: the trend test sees it, and the start is not a standstill.
+// A true standstill (same noise-free data without the ramp) is.
+TEST(StaticInitializer, SlowRampFromTheFirstSampleIsNotTakenForAStandstill) {
+  LioOptions opt;  // trend window 0.2 s: 4 sigma = 4 * sqrt(2 / 0.2) * 0.02 = 0.25 m/s^2
+  const double dt = 0.005, jerk = 0.4;
+  auto run = [&](double j) {
+    StaticInitializer init(opt);
+    for (int k = 1; k <= 400; ++k) {
+      ImuSample s;
+      s.t_s = k * dt;
+      s.dt_s = dt;
+      s.dvel_b_mps = Eigen::Vector3d(j * s.t_s, 0, -9.81) * dt;
+      if (auto r = init.add(s)) return r;
+    }
+    return std::optional<StaticInitResult>{};
+  };
+  const auto ramp = run(jerk);
+  ASSERT_TRUE(ramp.has_value());
+  EXPECT_FALSE(ramp->standstill_assumed);
+  // the per-sample test alone would pass it: f stays within j t / 2 = 0.2 m/s^2 of the mean for 1 s
+  EXPECT_LT(0.5 * jerk * opt.init_static_duration_s, opt.init_accel_motion_mps2);
+  const auto still = run(0.0);
+  ASSERT_TRUE(still.has_value());
+  EXPECT_TRUE(still->standstill_assumed);
+  EXPECT_NEAR(still->duration_s, opt.init_static_duration_s, 1e-9);
+}
+
 // Truth at time t as a filter state (zero biases, exact gravity).
 LioState truth_state(const PlanarMotion& m, double t) {
   LioState x;

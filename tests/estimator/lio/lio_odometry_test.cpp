@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "core/random.h"
 #include "core/rotation.h"
@@ -68,6 +69,7 @@ DriveResult drive(const winta::test::BoxWorld& world, const PlanarMotion& m, dou
                   o->degeneracy_min_eig);
     }
   }
+  if (r.out.empty()) throw std::runtime_error("the LIO never initialized");
   const OdometrySample& last = r.out.back();
   r.distance_m = m.distance(last.t_s);
   r.final_pos_err_m = (last.p_l_m - m.p_l_m(last.t_s)).norm();
@@ -123,6 +125,46 @@ TEST(LidarInertialOdometry, StructuredRoomDriveStaysWithinDriftBound) {
   EXPECT_GT(tr_pos, 0.0);
   EXPECT_LT(tr_pos, 0.01);
   EXPECT_NEAR((P - P.transpose()).norm(), 0.0, 1e-12);
+}
+
+// A start in motion (the robot accelerates from the first sample): the initializer sees
+// the motion, levels over the acceleration (a tilt of ~atan(a/g)) and starts with wide velocity
+// and gravity priors; the gravity state finds the tilt against the map, and the re-levelled
+// output converges to the true attitude, speed and heading change.
+TEST(LidarInertialOdometry, MovingStartRecoversTiltThroughTheGravityState) {
+  const double t_end = 15.0;
+  PlanarMotion m;  // straight along +x, 40 m inside the room (a constant turn would never look quiet)
+  m.t_move_s = 0.0;
+  m.t_ramp_s = 3.0;
+  m.v_max_mps = 3.0;  // peak 1.5 m/s^2
+  m.t_table_end_s = t_end + 1.0;
+  m.build_table();
+  const DriveResult r = drive(winta::test::structured_room(), m, t_end, 0.02);
+  ASSERT_GT(r.out.size(), 140u);
+  EXPECT_TRUE(r.all_finite);
+  auto tilt_deg = [&m](const OdometrySample& o) {
+    const Eigen::Vector3d e = euler_from_quat(Eigen::Quaterniond(m.R_l_b(o.t_s).transpose()) * o.q_l_b);
+    return std::max(std::abs(e(0)), std::abs(e(1))) * kRadToDeg;
+  };
+  const OdometrySample& first = r.out.front();
+  double late_tilt = 0.0, late_speed_err = 0.0, late_yaw_err = 0.0;
+  for (const auto& o : r.out) {
+    if (o.t_s < t_end - 5.0) continue;
+    late_tilt = std::max(late_tilt, tilt_deg(o));
+    const Eigen::Vector3d v_b = o.q_l_b.conjugate() * o.v_l_mps;
+    late_speed_err = std::max(late_speed_err, (v_b - Eigen::Vector3d(m.speed(o.t_s), 0, 0)).norm());
+    const double dyaw_est = yaw_from_quat(o.q_l_b) - yaw_from_quat(first.q_l_b);
+    late_yaw_err = std::max(late_yaw_err, std::abs(wrap_pi(dyaw_est - (m.yaw(o.t_s) - m.yaw(first.t_s)))) * kRadToDeg);
+  }
+  std::printf("[moving start] first output at %.2f s (speed %.2f m/s): tilt %.3f deg, velocity sigma %.2f m/s; "
+              "last 5 s: tilt max %.4f deg, speed err max %.4f m/s, heading-change err max %.4f deg\n",
+              first.t_s, m.speed(first.t_s), tilt_deg(first), std::sqrt(first.cov_vel_l(0, 0)), late_tilt,
+              late_speed_err, late_yaw_err);
+  EXPECT_GT(tilt_deg(first), 1.0);                   // the defect is exercised: levelled over motion
+  EXPECT_GT(std::sqrt(first.cov_vel_l(0, 0)), 1.0);  // and the start is not taken for a standstill
+  EXPECT_LT(late_tilt, 0.3);
+  EXPECT_LT(late_speed_err, 0.05);
+  EXPECT_LT(late_yaw_err, 0.3);
 }
 
 TEST(LidarInertialOdometry, OpenFieldReportsDegeneracyWithoutNaN) {

@@ -34,16 +34,15 @@ SHORTEN = {"standstill": ["--set", "duration_s=60"],
 # failure_reason must match: {scenario: {method: pattern}}. Anything else flagged failed is a bug.
 EXPECTED_FAILURES = {}
 # Scenarios in which these methods must not diverge (metric "diverged", evaluation/divergence.h).
-# lio_only is not listed: winta's LIO levels itself from the first second of IMU data, as
-# FAST-LIO does, and a start in motion tilts it (estimator/docs/math.md, "Initialization").
+# Since the LIO estimates gravity and tests its assumed standstill against its first scans
+# (estimator/docs/math.md, "LIO gravity and the start in motion"), that holds for every method in
+# both moving starts (seq003 SUV at 1.5 m/s^2, street02 robot with a 0.48 m/s^2 step); before,
+# the LIO started ~9 deg tilted on the SUV and every method fusing it diverged.
 FUSED = {"gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"}
-MUST_NOT_DIVERGE = {"moving_start": FUSED, "moving_start_suv": {"gnss_ins"}}
-# Known divergences, asserted so that the test fails the day they stop: the SUV accelerates at
-# 1.5 m/s^2 from the first sample, winta's LIO (like FAST-LIO) levels its frame l from its first
-# second of IMU data and so starts ~9 deg tilted; its velocity then misleads every method that
-# fuses it (30-run seq003 batch: baseline diverged in 22, lio_only failed in 29; results/moving_start).
 LIO_FAMILY = {"lio_only", "baseline", "winta_gil", "winta_gil_consistent", "no_imu_comp", "no_quality_filter", "half_weight"}
-KNOWN_DIVERGED = {"moving_start_suv": LIO_FAMILY}
+MUST_NOT_DIVERGE = {"moving_start": FUSED | LIO_FAMILY, "moving_start_suv": FUSED | LIO_FAMILY}
+# Known divergences, asserted so that the test fails the day they stop ({scenario: methods}).
+KNOWN_DIVERGED = {}
 # Methods without attitude: no heading_rmse_deg.
 NO_ATTITUDE = {"gnss_only"}
 # Scenarios whose bad windows WinTA-GIL must reject (trigger accept=0 or reject events).
