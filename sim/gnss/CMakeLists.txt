@@ -2,6 +2,7 @@
 # constellation with sky occlusion (ray query supplied by the caller).
 add_library(winta_sim_gnss STATIC
   constellation.cpp
+  false_fix.cpp
   gnss_generator.cpp
   gnss_options.cpp
   gnss_state_chain.cpp

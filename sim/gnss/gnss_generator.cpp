@@ -7,6 +7,7 @@
 
 #include "core/random.h"
 #include "core/rotation.h"
+#include "sim/gnss/false_fix.h"
 #include "sim/gnss/gnss_state_chain.h"
 
 namespace winta::sim {
@@ -54,6 +55,7 @@ GnssResult generate_gnss(const TruthTrajectory& truth, const Mounting& mounting,
   cp.period_s = o.sat_period_s;
   const SyntheticConstellation sky(cp, frame.origin(), run_seed);
   SolutionStateChain chain(o);
+  FalseFixProcess false_fix(o, run_seed);
   const double dt = 1.0 / o.rate_hz;
   const double mask_rad = o.elevation_mask_deg * kDegToRad;
 
@@ -95,6 +97,7 @@ GnssResult generate_gnss(const TruthTrajectory& truth, const Mounting& mounting,
     const GnssStatus state = chain.update(t, cap, tr.outage, jitter_u);
     tr.chain_status = state;
     tr.status = state;
+    const FalseFixEpoch ff = false_fix.step(t, dt, state == GnssStatus::Fix);
 
     // multipath: a Poisson burst process, more frequent the more of the sky is blocked
     const double blocked = view.above_mask > 0 ? static_cast<double>(view.above_mask - view.visible) / view.above_mask : 0.0;
@@ -140,7 +143,9 @@ GnssResult generate_gnss(const TruthTrajectory& truth, const Mounting& mounting,
       sigma_reported = o.sigma_optimism *
                        Eigen::Vector3d(sf.h * o.fix.total_h_m(), sf.h * o.fix.total_h_m(), sf.v * o.fix.total_v_m());
     }
+    if (ff.active) err += ff.error_ned_m;  // flagged FIX with the FIX sigma: the chain is at FIX
     tr.multipath = multipath;
+    tr.false_fix = ff.active;
     tr.error_ned_m = err;
     tr.has_sample = true;
 

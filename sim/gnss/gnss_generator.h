@@ -1,8 +1,9 @@
 #pragma once
 // RTK GNSS receiver simulation: truth + lever arm -> solution epochs with a state chain driven
 // by sky occlusion and outages, state-specific Gauss-Markov + white errors, reported sigma and
-// multipath bursts. Randomness: Rng(run_seed, RandomStream::Gnss) for errors / chain / bursts,
-// Rng(run_seed, RandomStream::GnssConstellation) for the satellite geometry.
+// multipath bursts and RTK false fixes. Randomness: Rng(run_seed, RandomStream::Gnss) for errors /
+// chain / bursts, Rng(run_seed, RandomStream::GnssConstellation) for the satellite geometry,
+// Rng(run_seed, RandomStream::GnssFalseFix) for the false fixes.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -27,6 +28,7 @@ struct GnssEpochTrace {
   Eigen::Vector3d error_ned_m = Eigen::Vector3d::Zero();  // reported minus true antenna position
   Eigen::Vector3d true_sigma_ned_m = Eigen::Vector3d::Zero();  // sigma of the non-burst error
   bool multipath = false;  // inside a multipath burst (biased, flagged Fix)
+  bool false_fix = false;  // carries an RTK false fix (false_fix.h): flagged Fix, biased
   bool outage = false;     // inside a scheduled outage
   bool has_sample = false;  // a GnssSample was emitted
 };

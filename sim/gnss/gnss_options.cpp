@@ -61,6 +61,11 @@ std::vector<std::string> GnssOptions::validate() const {
   for (std::size_t i = 0; i < multipath_scheduled.size(); ++i)
     if (!(multipath_scheduled[i].duration_s >= 0.0))
       e.push_back("multipath_scheduled[" + std::to_string(i) + "].duration_s must be >= 0");
+  if (!(false_fix_rate_per_hour >= 0.0 && false_fix_rate_per_hour <= 1e6))
+    e.push_back("false_fix_rate_per_hour must be in [0, 1e6]");
+  if (!(false_fix_error_m >= 0.0 && false_fix_error_m <= 100.0)) e.push_back("false_fix_error_m must be in [0, 100]");
+  if (!(false_fix_duration_s > 0.0 && false_fix_duration_s <= 86400.0))
+    e.push_back("false_fix_duration_s must be in (0, 86400]");
   if (num_satellites < 4 || num_satellites > 200) e.push_back("num_satellites must be in [4, 200]");
   if (!(elevation_mask_deg >= 0.0 && elevation_mask_deg < 90.0)) e.push_back("elevation_mask_deg must be in [0, 90)");
   if (!(sat_period_s > 3600.0)) e.push_back("sat_period_s must be > 3600 (orbit above the Earth)");

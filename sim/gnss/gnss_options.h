@@ -82,6 +82,13 @@ struct GnssOptions {
   double multipath_bias_v_m = 0.8;         // random burst vertical bias 1-sigma [m]
   std::vector<GnssMultipathBurst> multipath_scheduled;  // explicit bursts (in addition)
 
+  // RTK false fixes (wrong integer ambiguities, sim/gnss/false_fix.h): while the receiver holds
+  // a correct FIX, one starts with this hazard rate and then, flagged FIX with the FIX sigma,
+  // carries a constant error of the given magnitude for the given time (or until FIX is lost).
+  double false_fix_rate_per_hour = 0.0;  // onsets per hour of correct FIX; 0 = off [1/h]
+  double false_fix_error_m = 0.5;        // magnitude of the position error [m]
+  double false_fix_duration_s = 30.0;    // how long a false fix lasts [s]
+
   // synthetic constellation
   int num_satellites = 48;          // satellites in the sky model (multi-GNSS-like shell) [-]
   int num_orbit_planes = 8;          // evenly spaced orbital planes (GPS 6, Galileo 3) [-]

@@ -5,6 +5,7 @@ add_library(winta_sim_world STATIC
   world_layout.cpp
   world_mjcf.cpp
   vehicle.cpp
+  calibration_error.cpp
   route.cpp
   route_check.cpp
   speed_profile.cpp

@@ -1,4 +1,4 @@
-foreach(sub world imu gnss lidar)
+foreach(sub world imu gnss lidar timing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

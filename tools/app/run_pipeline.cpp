@@ -15,6 +15,8 @@
 #include "sim/gnss/gnss_generator.h"
 #include "sim/imu/imu_generator.h"
 #include "sim/lidar/lidar_simulator.h"
+#include "sim/timing/sensor_stamps.h"
+#include "sim/world/calibration_error.h"
 
 namespace winta::app {
 namespace {
@@ -23,17 +25,21 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Runs the LIO over every sweep of the run, generating each sweep on demand so that memory
-// holds one scan at a time.
+// holds one scan at a time. The simulator mounts the LiDAR truly and sweeps on the IMU clock;
+// the LIO gets the nominal mounting and the sweep stamped on the LiDAR clock (timing.lidar_offset_s),
+// and only sweeps whose stamps lie inside the IMU log.
 void run_lidar_and_lio(const Scenario& s, const WorldAssets& world, RunResult& r, const RunOptions& opt) {
   const sim::LidarSimulator lidar(*world.scene, s.lidar, r.drive.mounting);
-  est::LidarInertialOdometry lio(s.estimator.lio, r.drive.mounting);
+  est::LidarInertialOdometry lio(s.estimator.lio, r.nominal_mounting);
   const double period = 1.0 / s.lidar.scan_rate_hz;
+  const double offset = s.timing.lidar_offset_s;
   std::size_t next_imu = 0;
   for (std::size_t k = 0;; ++k) {
     const double t_start = static_cast<double>(k) * period;
-    if (t_start + period > r.drive.truth.t_end() + 1e-9) break;
+    if (std::max(t_start, t_start + offset) + period > r.drive.truth.t_end() + 1e-9) break;
+    if (t_start + offset < r.drive.truth.t_begin() - 1e-9) continue;  // stamped before the log starts
     auto t0 = Clock::now();
-    const LidarScan scan = lidar.scan(r.drive.truth, t_start, r.seed, k);
+    const LidarScan scan = sim::offset_scan_stamps(lidar.scan(r.drive.truth, t_start, r.seed, k), offset);
     r.times.lidar_s += seconds_since(t0);
     r.lidar_points += scan.points.size();
     if (opt.on_scan) opt.on_scan(k, scan);
@@ -101,13 +107,15 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
     r.times.drive_s = seconds_since(t0);
 
     t0 = Clock::now();
-    r.imu = sim::generate_imu(r.drive.truth, frame, s.imu, run_seed);
+    r.imu = sim::jitter_imu_stamps(sim::generate_imu(r.drive.truth, frame, s.imu, run_seed), s.timing.imu_jitter_s,
+                                   run_seed);
     r.times.imu_s = seconds_since(t0);
+    r.nominal_mounting = sim::nominal_mounting(s.vehicle, s.calibration_error);
 
     t0 = Clock::now();
     const auto gnss = sim::generate_gnss(r.drive.truth, r.drive.mounting, frame, s.gnss,
                                          world.scene->occlusion_function(), run_seed);
-    r.gnss = gnss.samples;
+    r.gnss = sim::stamp_gnss(gnss.samples, s.timing.gnss_latency_s, s.timing.gnss_stamp, r.drive.truth.t_end());
     r.times.gnss_s = seconds_since(t0);
 
     if (opt.run_lidar) run_lidar_and_lio(s, world, r, opt);
@@ -124,7 +132,7 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
   input.imu = r.imu;
   input.gnss = r.gnss;
   input.lio = r.lio;
-  input.mounting = r.drive.mounting;
+  input.mounting = r.nominal_mounting;
   input.heading_prior = r.heading_prior;
 
   r.eval_context.motion_onset_s = r.drive.motion_onset_s < 0 ? r.drive.truth.t_end() : r.drive.motion_onset_s;

@@ -13,6 +13,7 @@
 #include "core/gnss_sample.h"
 #include "core/imu_sample.h"
 #include "core/lidar_scan.h"
+#include "core/mounting.h"
 #include "core/odometry_sample.h"
 #include "core/truth.h"
 #include "estimator/ins/initialization.h"
@@ -42,6 +43,10 @@ struct RunResult {
   std::vector<ImuSample> imu;
   std::vector<GnssSample> gnss;
   std::vector<OdometrySample> lio;
+  // What the estimator is given: the true mounting perturbed by scenario.calibration_error
+  // (the simulator always uses drive.mounting); the streams above carry the stamps of
+  // scenario.timing.
+  Mounting nominal_mounting;
   est::InitialHeading heading_prior;
   double heading_prior_error_deg = 0.0;  // drawn initial heading error (prior - truth)
   est::LioTimings lio_timings;

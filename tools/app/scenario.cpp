@@ -150,6 +150,8 @@ Scenario parse_scenario(const ScenarioDocument& doc_in, bool check_route_in_worl
   check_struct(doc, "/imu", s.imu.validate(), keys["imu"]);
   check_struct(doc, "/gnss", s.gnss.validate(), keys["gnss"]);
   check_struct(doc, "/lidar", s.lidar.validate(), keys["lidar"]);
+  check_struct(doc, "/timing", s.timing.validate(s.imu.rate_hz), keys["timing"]);
+  check_struct(doc, "/calibration_error", s.calibration_error.validate(), keys["calibration_error"]);
   check_struct(doc, "/estimator", s.estimator.options.validate(), keys["estimator"]);
   check_struct(doc, "/estimator/lio", s.estimator.lio.validate(), keys["estimator"]["lio"]);
   check_struct(doc, "/evaluation", s.evaluation.metrics.validate(), keys["evaluation"]);

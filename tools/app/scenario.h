@@ -18,6 +18,8 @@
 #include "sim/gnss/gnss_options.h"
 #include "sim/imu/imu_options.h"
 #include "sim/lidar/lidar_options.h"
+#include "sim/timing/timing_options.h"
+#include "sim/world/calibration_error.h"
 #include "sim/world/route.h"
 #include "sim/world/sim_model.h"
 #include "sim/world/vehicle.h"
@@ -74,6 +76,8 @@ struct Scenario {
   sim::ImuOptions imu = sim::imu_preset("adis16465");
   sim::GnssOptions gnss;
   sim::LidarOptions lidar;
+  sim::TimingOptions timing;                // sensor clocks (stamps the estimator sees)
+  sim::CalibrationError calibration_error;  // nominal mounting given to the estimator
   EstimatorSection estimator;
   EvaluationSection evaluation;
   MonteCarloOptions monte_carlo;

@@ -202,6 +202,12 @@ void bind_gnss(Binder& b, sim::GnssOptions& o) {
   b.field("multipath_bias_h_m", o.multipath_bias_h_m, kNonNeg, "burst horizontal bias [m]");
   b.field("multipath_bias_v_m", o.multipath_bias_v_m, kNonNeg, "burst vertical bias 1-sigma [m]");
   b.array("multipath_bursts", o.multipath_scheduled, bind_burst, 0, "explicit multipath bursts");
+  b.field("false_fix_rate_per_hour", o.false_fix_rate_per_hour, between(0.0, 1e6),
+          "RTK false fixes (wrong ambiguities, flagged FIX with cm sigma) per hour of correct FIX, 0 = off [1/h]");
+  b.field("false_fix_error_m", o.false_fix_error_m, between(0.0, 100.0),
+          "false fix: constant position error, random direction within 30 deg of horizontal [m]");
+  b.field("false_fix_duration_s", o.false_fix_duration_s, between(1e-3, 86400.0),
+          "false fix: how long it lasts (ends early when FIX is lost) [s]");
   b.field("num_satellites", o.num_satellites, between(4, 200), "satellites in the sky model [-]");
   b.field("num_orbit_planes", o.num_orbit_planes, between(1, 50), "orbital planes of the sky model [-]");
   b.field("orbit_inclination_deg", o.orbit_inclination_deg, between(0.0, 90.0), "orbit inclination [deg]");
@@ -240,6 +246,29 @@ void bind_lidar(Binder& b, sim::LidarOptions& o) {
   b.field("grazing_cutoff_deg", o.grazing_cutoff_deg, between(1.0, 90.0), "returns above this incidence are lost [deg]");
   b.field("beam_divergence_rad", o.beam_divergence_rad, between(0.0, 0.1), "full beam divergence [rad]");
   b.field("pose_knot_spacing_s", o.pose_knot_spacing_s, between(0.0, 0.01), "truth interpolation knot spacing [s]");
+}
+
+void bind_timing(Binder& b, sim::TimingOptions& o) {
+  b.field("lidar_offset_s", o.lidar_offset_s, between(-1.0, 1.0),
+          "LiDAR clock minus IMU clock: a sweep taken at IMU time t is stamped t + this [s]");
+  b.field("gnss_latency_s", o.gnss_latency_s, between(0.0, 5.0),
+          "GNSS solution latency: the epoch of t reaches the estimator at t + this [s]");
+  b.choice("gnss_stamp", o.gnss_stamp,
+           {{"measurement", sim::GnssStampTime::Measurement}, {"arrival", sim::GnssStampTime::Arrival}},
+           "GNSS stamp: measurement (right; fused at its stamp, as a filter with a state history would) | "
+           "arrival (t + latency, wrong by the latency)");
+  b.field("imu_jitter_s", o.imu_jitter_s, between(0.0, 0.01),
+          "IMU stamp jitter 1-sigma, at most 0.1 sample period; data stay at the true times [s]");
+}
+
+void bind_calibration_error(Binder& b, sim::CalibrationError& e) {
+  b.field("lidar_rpy_deg", e.lidar_rpy_deg,
+          "LiDAR rotation error: nominal = true * R(rpy), about the LiDAR's FLU axes, each within 10 [deg]");
+  b.field("lidar_xyz_m", e.lidar_xyz_m, "LiDAR position error: nominal = true + this, vehicle frame, each within 1 [m]");
+  b.field("gnss_lever_arm_m", e.gnss_lever_arm_m,
+          "antenna position error: nominal = true + this, vehicle frame, each within 1 [m]");
+  b.field("imu_rpy_deg", e.imu_rpy_deg,
+          "IMU-to-vehicle rotation error: nominal R_v_b = true * R(rpy), each within 10 [deg]");
 }
 
 void bind_ekf(Binder& b, est::EkfOptions& o) {
@@ -453,6 +482,9 @@ void bind_scenario(Binder& b, Scenario& s) {
   b.object("imu", s.imu, bind_imu, "IMU model");
   b.object("gnss", s.gnss, bind_gnss, "RTK GNSS receiver model");
   b.object("lidar", s.lidar, bind_lidar, "LiDAR model");
+  b.object("timing", s.timing, bind_timing, "sensor clocks: the stamps the estimator sees (all 0 = one perfect clock)");
+  b.object("calibration_error", s.calibration_error, bind_calibration_error,
+           "extrinsic calibration errors of the mounting given to the estimator (all 0 = the true mounting)");
   b.object("estimator", s.estimator, bind_estimator, "estimators");
   b.object("evaluation", s.evaluation, bind_evaluation, "metrics");
   b.object("monte_carlo", s.monte_carlo, bind_monte_carlo, "Monte-Carlo randomization");

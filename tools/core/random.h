@@ -21,6 +21,8 @@ enum class RandomStream : std::uint64_t {
   Vehicle = 7,
   GnssConstellation = 8,
   Estimator = 9,
+  ImuClock = 10,      // IMU stamp jitter (sim/timing)
+  GnssFalseFix = 11,  // RTK wrong-ambiguity fixes (sim/gnss/false_fix.h)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mixer.

@@ -1,5 +1,6 @@
 winta_add_gtest(NAME sim_gnss_tests LABEL unit
   SOURCES gnss_generator_test.cpp gnss_chain_test.cpp constellation_test.cpp gnss_error_correlation_test.cpp
+          false_fix_test.cpp
   LIBS winta_sim_gnss)
 # Sky occlusion against a real world (MuJoCo drive + Embree scene): only once both parts exist.
 set(_winta_root ${CMAKE_CURRENT_SOURCE_DIR}/../../..)

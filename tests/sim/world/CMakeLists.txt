@@ -9,3 +9,5 @@ if(WINTA_BUILD_BENCHMARKS AND TARGET benchmark::benchmark)
   target_link_libraries(sim_world_drive_bench PRIVATE winta_sim_world benchmark::benchmark)
   set_target_properties(sim_world_drive_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()
+winta_add_gtest(NAME sim_world_calibration_error_test LABEL unit SOURCES calibration_error_test.cpp
+  LIBS winta_sim_world winta_sim_gnss)

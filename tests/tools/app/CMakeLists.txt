@@ -19,3 +19,7 @@ winta_add_gtest(NAME app_sweep_tests LABEL unit
 winta_add_gtest(NAME app_stress_world_tests LABEL integration
   SOURCES stress_world_test.cpp
   LIBS winta_app)
+# Calibration and clock errors inside a run (issue 18): the LiDAR yaw error's closed form on the LIO.
+winta_add_gtest(NAME app_realism_tests LABEL integration
+  SOURCES realism_test.cpp
+  LIBS winta_app)

@@ -122,6 +122,53 @@ TEST(Scenario, MonteCarloDrawsAreReproducibleAndInRange) {
   }
 }
 
+// Realism keys (issue 18): off by default, refused with their pointer, drawable per run.
+TEST(Scenario, RealismKeysAreOffByDefaultAndRefusedWithTheirKey) {
+  const Scenario s = parse_scenario(doc_of(R"({"name":"m","duration_s":30})"), false);
+  EXPECT_FALSE(s.calibration_error.any());
+  EXPECT_EQ(s.timing.lidar_offset_s, 0.0);
+  EXPECT_EQ(s.timing.gnss_latency_s, 0.0);
+  EXPECT_EQ(s.timing.imu_jitter_s, 0.0);
+  EXPECT_EQ(s.gnss.false_fix_rate_per_hour, 0.0);
+  expect_refused(R"({"name":"x","duration_s":30,"calibration_error":{"lidar_rpy_deg":[0,0,11]}})",
+                 "/calibration_error/lidar_rpy_deg");
+  expect_refused(R"({"name":"x","duration_s":30,"calibration_error":{"gnss_lever_arm_m":[0,1.5,0]}})",
+                 "/calibration_error/gnss_lever_arm_m");
+  expect_refused(R"({"name":"x","duration_s":30,"calibration_error":{"imu_rpy_deg":[0,0]}})", "/calibration_error/imu_rpy_deg");
+  expect_refused(R"({"name":"x","duration_s":30,"timing":{"gnss_stamp":"receiver"}})", "/timing/gnss_stamp");
+  expect_refused(R"({"name":"x","duration_s":30,"timing":{"gnss_latency_s":-0.1}})", "/timing/gnss_latency_s");
+  expect_refused(R"({"name":"x","duration_s":30,"timing":{"lidar_offset_s":2}})", "/timing/lidar_offset_s");
+  // the jitter bound follows the IMU rate: 1.5 ms is 0.15 of a 100 Hz period
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"rate_hz":100},"timing":{"imu_jitter_s":0.0015}})",
+                 "/timing/imu_jitter_s");
+  expect_refused(R"({"name":"x","duration_s":30,"gnss":{"false_fix_rate_per_hour":-1}})", "/gnss/false_fix_rate_per_hour");
+  expect_refused(R"({"name":"x","duration_s":30,"gnss":{"false_fix_duration_s":0}})", "/gnss/false_fix_duration_s");
+}
+
+TEST(Scenario, RealismKeysAreDrawnPerRun) {
+  const ScenarioDocument d = doc_of(R"({"name":"x","duration_s":30,"calibration_error":{"lidar_rpy_deg":[0,0,0]},
+      "monte_carlo":{"vary":{"calibration_error.lidar_rpy_deg.2":{"uniform":[-1,1]},"timing.gnss_latency_s":{"uniform":[0,0.2]},
+      "timing.gnss_stamp":{"choice":["measurement","arrival"]},"gnss.false_fix_rate_per_hour":{"uniform":[0,5]}}}})");
+  const Scenario base = parse_scenario(d, false);
+  int arrival = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const Scenario s = scenario_for_run(d, base, seed);
+    EXPECT_GE(s.calibration_error.lidar_rpy_deg.z(), -1.0);
+    EXPECT_LT(s.calibration_error.lidar_rpy_deg.z(), 1.0);
+    EXPECT_NE(s.calibration_error.lidar_rpy_deg.z(), 0.0);
+    EXPECT_EQ(s.calibration_error.lidar_rpy_deg.head<2>(), Eigen::Vector2d::Zero());
+    EXPECT_GE(s.timing.gnss_latency_s, 0.0);
+    EXPECT_LT(s.timing.gnss_latency_s, 0.2);
+    EXPECT_GT(s.gnss.false_fix_rate_per_hour, 0.0);
+    arrival += s.timing.gnss_stamp == sim::GnssStampTime::Arrival;
+  }
+  EXPECT_GT(arrival, 5);
+  EXPECT_LT(arrival, 35);
+  // a range whose end is out of bounds is refused up front
+  expect_refused(R"({"name":"x","duration_s":30,"monte_carlo":{"vary":{"timing.gnss_latency_s":{"uniform":[0,9]}}}})",
+                 "/monte_carlo/vary/timing.gnss_latency_s");
+}
+
 TEST(Scenario, EveryBundledScenarioIsValid) {
   int n = 0;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(WINTA_SOURCE_DIR) / "scenarios")) {

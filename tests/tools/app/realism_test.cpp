@@ -1,0 +1,125 @@
+// Calibration and clock errors seen from inside a run (scenario keys calibration_error.* and
+// timing.*): a planted LiDAR yaw error e makes the LIO's heading disagree with the direction of
+// its own trajectory by e (closed form below), and the streams the estimator gets carry the
+// planted stamps and the nominal mounting while the simulator keeps the true ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/run_pipeline.h"
+#include "app/scenario.h"
+#include "app/world_assets.h"
+#include "core/rotation.h"
+
+namespace winta::app {
+namespace {
+
+// scenarios/default.json (robot around a city block) for `duration_s`, without its outage and
+// Monte-Carlo draws, plus `extra` overrides.
+Scenario default_scenario(const char* duration_s, const std::vector<const char*>& extra = {}) {
+  std::vector<SetOverride> o = {parse_set_override(std::string("duration_s=") + duration_s),
+                                parse_set_override("gnss.outages=[]"), parse_set_override("monte_carlo.vary={}")};
+  for (const char* e : extra) o.push_back(parse_set_override(e));
+  return load_scenario(std::string(WINTA_SOURCE_DIR) + "/scenarios/default.json", o);
+}
+
+RunOptions sensors_only(bool lidar) {
+  RunOptions o;
+  o.run_estimators = false;
+  o.run_lidar = lidar;
+  return o;
+}
+
+// Heading minus trajectory direction of the LIO, against the truth [deg]:
+//   theta_pos: the rotation about down that best maps the truth's horizontal displacements since
+//              the first LIO output onto the LIO's (least squares, atan2 of summed cross/dot);
+//   theta_att: the mean of yaw_lio - yaw_truth.
+// A LIO that registers scans through a LiDAR rotation R_b_L E (true R_b_L, error E = yaw e about
+// the LiDAR's up axis) has the consistent solution R_l_b = G R_n_b Rz_b(e), p_l = G p_n (G the
+// constant frame offset, Rz_b(e) a turn by e about the body's down axis; sign from
+// R_b_L E R_b_L^T = Rz_b(-e) for an up axis = -z_b), so theta_att - theta_pos = e.
+double heading_minus_course_deg(const RunResult& r) {
+  const TruthSample t0 = r.drive.truth.interpolate(r.lio.front().t_s);
+  double cross = 0, dot = 0, att = 0;
+  for (const OdometrySample& o : r.lio) {
+    const TruthSample t = r.drive.truth.interpolate(o.t_s);
+    const Eigen::Vector2d a = (t.p_n_m - t0.p_n_m).head<2>(), b = (o.p_l_m - r.lio.front().p_l_m).head<2>();
+    cross += a.x() * b.y() - a.y() * b.x();
+    dot += a.dot(b);
+    att += wrap_pi(yaw_from_quat(o.q_l_b) - yaw_from_quat(t.q_n_b));
+  }
+  const double theta_pos = std::atan2(cross, dot), theta_att = att / static_cast<double>(r.lio.size());
+  return wrap_pi(theta_att - theta_pos) * kRadToDeg;
+}
+
+TEST(Realism, LidarYawErrorTurnsTheLioHeadingAgainstItsTrajectory) {
+  const Scenario ideal = default_scenario("40");
+  const Scenario planted = default_scenario("40", {"calibration_error.lidar_rpy_deg=[0,0,2]"});
+  const auto world = build_world_assets(ideal);
+  const RunResult a = execute_run(ideal, *world, ideal.seed, sensors_only(true));
+  const RunResult b = execute_run(planted, *world, ideal.seed, sensors_only(true));
+  ASSERT_FALSE(a.failed) << a.failure_reason;
+  ASSERT_FALSE(b.failed) << b.failure_reason;
+  ASSERT_GT(a.lio.size(), 100u);
+  ASSERT_EQ(a.lio.size(), b.lio.size());
+  const double misfit_ideal = heading_minus_course_deg(a), misfit_planted = heading_minus_course_deg(b);
+  std::printf("LIO heading minus course: %.3f deg with the true mounting, %.3f deg with a 2 deg LiDAR yaw error\n",
+              misfit_ideal, misfit_planted);
+  EXPECT_LT(std::fabs(misfit_ideal), 0.2);
+  EXPECT_NEAR(misfit_planted - misfit_ideal, 2.0, 0.3);
+  // the simulator kept the true mounting: the sensor streams are the same
+  ASSERT_EQ(a.gnss.size(), b.gnss.size());
+  EXPECT_EQ(a.gnss.back().p_n_m, b.gnss.back().p_n_m);
+}
+
+TEST(Realism, StreamsCarryThePlantedStampsAndTheNominalMounting) {
+  const Scenario ideal = default_scenario("20");
+  const Scenario planted = default_scenario("20", {"timing.gnss_latency_s=0.1", "timing.gnss_stamp=arrival",
+                                                   "timing.imu_jitter_s=0.0001",
+                                                   "calibration_error.gnss_lever_arm_m=[0.05,0,0]"});
+  const auto world = build_world_assets(ideal);
+  const RunResult a = execute_run(ideal, *world, 3, sensors_only(false));
+  const RunResult b = execute_run(planted, *world, 3, sensors_only(false));
+  ASSERT_FALSE(a.failed || b.failed);
+  // off: the estimator's mounting is the simulator's, bit for bit
+  EXPECT_EQ(std::memcmp(a.nominal_mounting.p_b_antenna_m.data(), a.drive.mounting.p_b_antenna_m.data(), 24), 0);
+  EXPECT_EQ(std::memcmp(a.nominal_mounting.q_b_lidar.coeffs().data(), a.drive.mounting.q_b_lidar.coeffs().data(), 32), 0);
+  // on: the antenna is believed 5 cm further forward (robot: IMU axes = vehicle axes)
+  EXPECT_LT((b.nominal_mounting.p_b_antenna_m - b.drive.mounting.p_b_antenna_m - Eigen::Vector3d(0.05, 0, 0)).norm(), 1e-12);
+  // GNSS stamped at arrival: late by exactly the latency, positions those of the measurement time
+  ASSERT_GE(a.gnss.size(), b.gnss.size());
+  ASSERT_GT(b.gnss.size(), 10u);
+  for (std::size_t i = 0; i < b.gnss.size(); ++i) {
+    EXPECT_EQ(b.gnss[i].t_s, a.gnss[i].t_s + 0.1);
+    EXPECT_EQ(b.gnss[i].p_n_m, a.gnss[i].p_n_m);
+  }
+  // IMU: same increments, jittered stamps
+  ASSERT_EQ(a.imu.size(), b.imu.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.imu.size(); ++i) {
+    EXPECT_EQ(a.imu[i].dtheta_b_rad, b.imu[i].dtheta_b_rad);
+    worst = std::max(worst, std::fabs(b.imu[i].t_s - a.imu[i].t_s));
+  }
+  EXPECT_GT(worst, 1e-4);
+  EXPECT_LT(worst, 0.45 / planted.imu.rate_hz + 1e-12);
+}
+
+TEST(Realism, LidarOffsetMovesTheLioStampsByExactlyTheOffset) {
+  const Scenario ideal = default_scenario("12");
+  const Scenario planted = default_scenario("12", {"timing.lidar_offset_s=-0.01"});
+  const auto world = build_world_assets(ideal);
+  const RunResult a = execute_run(ideal, *world, 5, sensors_only(true));
+  const RunResult b = execute_run(planted, *world, 5, sensors_only(true));
+  ASSERT_FALSE(a.failed || b.failed);
+  ASSERT_GT(b.lio.size(), 50u);
+  // the first sweep (IMU time 0) would be stamped -0.01 s, before the log, and is left out; the LIO
+  // outputs only after its static start, so every output has its counterpart 10 ms earlier
+  ASSERT_EQ(b.lio.size(), a.lio.size());
+  for (std::size_t i = 0; i < b.lio.size(); ++i) EXPECT_NEAR(b.lio[i].t_s, a.lio[i].t_s - 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace winta::app
