@@ -484,7 +484,8 @@ void bind_scenario(Binder& b, Scenario& s) {
   b.object("lidar", s.lidar, bind_lidar, "LiDAR model");
   b.object("timing", s.timing, bind_timing, "sensor clocks: the stamps the estimator sees (all 0 = one perfect clock)");
   b.object("calibration_error", s.calibration_error, bind_calibration_error,
-           "extrinsic calibration errors of the mounting given to the estimator (all 0 = the true mounting)");
+           "extrinsic calibration errors of the mounting given to the estimator (all 0 = the true mounting); "
+           "vary or sweep one axis as calibration_error.lidar_rpy_deg.2 once the scenario or a --set holds the whole array");
   b.object("estimator", s.estimator, bind_estimator, "estimators");
   b.object("evaluation", s.evaluation, bind_evaluation, "metrics");
   b.object("monte_carlo", s.monte_carlo, bind_monte_carlo, "Monte-Carlo randomization");

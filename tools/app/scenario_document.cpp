@@ -152,6 +152,17 @@ void apply_one(json& doc, const SetOverride& o, std::map<std::string, std::strin
       }
       start = end + 1;
     }
+    // An index into an array the document does not hold would create null elements before it
+    // (e.g. calibration_error.lidar_rpy_deg.2 without the array): the whole array must come first.
+    for (std::size_t pos = start; !node && pos <= o.pointer.size();) {
+      const std::size_t end = std::min(o.pointer.find('/', pos), o.pointer.size());
+      const std::string token = o.pointer.substr(pos, end - pos);
+      if (!token.empty() && token.find_first_not_of("0123456789") == std::string::npos)
+        throw ScenarioError("--set " + o.text, o.pointer.substr(0, pos - 1),
+                            "an array the scenario holds before one element is set (give the whole array, e.g. key=[x, y, z])",
+                            "no array");
+      pos = end + 1;
+    }
   }
   // Containers the override creates belong to the override too (errors inside them name it).
   std::vector<std::string> created;

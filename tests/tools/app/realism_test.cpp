@@ -119,6 +119,23 @@ TEST(Realism, LidarOffsetMovesTheLioStampsByExactlyTheOffset) {
   // outputs only after its static start, so every output has its counterpart 10 ms earlier
   ASSERT_EQ(b.lio.size(), a.lio.size());
   for (std::size_t i = 0; i < b.lio.size(); ++i) EXPECT_NEAR(b.lio[i].t_s, a.lio[i].t_s - 0.01, 1e-12);
+  // ... and the same pose: the sweep of true time t, under the stamp t - 10 ms. Against the truth
+  // at its stamp it is therefore off by v * 10 ms along the path (both LIO frames are the body at
+  // the same true time, their first output, so their positions compare directly).
+  double pose_diff2 = 0, v_dt2 = 0;
+  for (std::size_t i = 0; i < b.lio.size(); ++i) {
+    pose_diff2 += (b.lio[i].p_l_m - a.lio[i].p_l_m).squaredNorm();
+    const TruthSample at_stamp = b.drive.truth.interpolate(b.lio[i].t_s), at_true = b.drive.truth.interpolate(a.lio[i].t_s);
+    v_dt2 += (at_true.p_n_m - at_stamp.p_n_m).squaredNorm();
+    EXPECT_NEAR((at_true.p_n_m - at_stamp.p_n_m).norm(), at_true.v_n_mps.norm() * 0.01, 2e-4);
+  }
+  const double n = static_cast<double>(b.lio.size());
+  std::printf("LiDAR clock 10 ms early: LIO poses differ by %.2f mm RMS from the ideal LIO's, v * 10 ms is %.2f mm RMS\n",
+              1e3 * std::sqrt(pose_diff2 / n), 1e3 * std::sqrt(v_dt2 / n));
+  // closer to the pose of the true time than to that of the stamp (which would differ by v * dt);
+  // not equal to it, as the LIO also integrates the IMU 10 ms off the sweep (3.7 vs 10 mm measured)
+  EXPECT_LT(std::sqrt(pose_diff2 / n), 0.5 * std::sqrt(v_dt2 / n));
+  EXPECT_GT(std::sqrt(v_dt2 / n), 5e-3) << "the vehicle moves (> 0.5 m/s RMS)";
 }
 
 }  // namespace

@@ -114,5 +114,24 @@ TEST_F(TempDir, SetOverridesApplyAfterExtendsAndAreNamedInErrors) {
   EXPECT_NE(d.source_of("/duration_s").find("--set duration_s=20"), std::string::npos);
 }
 
+TEST(SetOverride, AnElementOfAnAbsentArrayNeedsTheWholeArrayFirst) {
+  ScenarioDocument d;
+  d.file = "s.json";
+  d.resolved = nlohmann::json::parse(R"({"name":"x","duration_s":10,"gnss":{"outages":[{"start_s":1,"duration_s":2}]}})");
+  try {
+    apply_overrides(d, {parse_set_override("calibration_error.lidar_rpy_deg.2=0.5")});
+    ADD_FAILURE() << "created [null, null, 0.5]";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.pointer(), "/calibration_error/lidar_rpy_deg") << e.what();
+    EXPECT_NE(std::string(e.what()).find("whole array"), std::string::npos) << e.what();
+  }
+  const ScenarioDocument whole = apply_overrides(d, {parse_set_override("calibration_error.lidar_rpy_deg=[0,0,0]"),
+                                                     parse_set_override("calibration_error.lidar_rpy_deg.2=0.5")});
+  EXPECT_EQ(whole.resolved["calibration_error"]["lidar_rpy_deg"], nlohmann::json::parse("[0,0,0.5]"));
+  // existing arrays keep taking an element, or one appended
+  const ScenarioDocument appended = apply_overrides(d, {parse_set_override("gnss.outages.1.start_s=5")});
+  EXPECT_EQ(appended.resolved["gnss"]["outages"][1]["start_s"], 5);
+}
+
 }  // namespace
 }  // namespace winta::app
