@@ -13,7 +13,8 @@ import sys
 from scipy import stats
 
 METHODS = ["baseline", "winta_gil", "gnss_ins"]
-METRICS = [("heading_rmse_deg", "heading RMSE"), ("recovery_heading_rmse_deg", "recovery heading RMSE")]
+METRICS = [("heading_rmse_deg", "heading RMSE, whole run"), ("startup_heading_rmse_deg", "startup heading RMSE"),
+           ("recovery_heading_rmse_deg", "recovery heading RMSE")]
 
 
 def load(directory):
