@@ -255,7 +255,7 @@ void bind_timing(Binder& b, sim::TimingOptions& o) {
           "GNSS solution latency: the epoch of t reaches the estimator at t + this [s]");
   b.choice("gnss_stamp", o.gnss_stamp,
            {{"measurement", sim::GnssStampTime::Measurement}, {"arrival", sim::GnssStampTime::Arrival}},
-           "GNSS stamp: measurement (right; fused at its stamp, as a filter with a state history would) | "
+           "GNSS stamp: measurement (right; fused at its stamp, as a filter with a state history would) or "
            "arrival (t + latency, wrong by the latency)");
   b.field("imu_jitter_s", o.imu_jitter_s, between(0.0, 0.01),
           "IMU stamp jitter 1-sigma, at most 0.1 sample period; data stay at the true times [s]");
