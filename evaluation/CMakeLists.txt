@@ -20,6 +20,13 @@ add_library(winta_evaluation STATIC
   sweep.cpp
   sweep_design.cpp
   report_series.cpp
+  method_labels.cpp
 )
 winta_target_defaults(winta_evaluation)
 target_link_libraries(winta_evaluation PUBLIC winta_core Eigen3::Eigen nlohmann_json::nlohmann_json)
+# method_labels.json is the one source of the methods' display names (report.py reads it too);
+# it is embedded as a string constant, and a change to it reconfigures.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/method_labels.json WINTA_METHOD_LABELS_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/method_labels.json)
+configure_file(method_labels_json.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/evaluation/method_labels_json.h @ONLY)
+target_include_directories(winta_evaluation PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -111,7 +111,7 @@ nlohmann::json summarize_batch(const std::vector<RunRecord>& records_in, const S
                                                   opts.wilcoxon);
         if (c.n == 0) continue;
         pj[key] = {{"wilcoxon_p", num(c.wilcoxon_p)}, {"win_rate", num(c.win_rate)},
-                   {"median_diff", num(c.median_diff)}, {"n", c.n}};
+                   {"median_diff", num(c.median_diff)}, {"n", c.n}, {"identical", c.identical}};
       }
       paired[ref + "_vs_" + other] = std::move(pj);
     }

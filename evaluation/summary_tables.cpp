@@ -18,6 +18,7 @@ const std::vector<std::string> kAblationMethods = {"winta_gil", "baseline", "no_
 struct Cell {
   bool present = false;
   double mean = kNaN, median = kNaN, lo = kNaN, hi = kNaN, p = kNaN;
+  double n_paired = 0.0, identical = 0.0;  // paired runs against the baseline, and those with equal values
   bool best = false;
   bool mean_only = false;  // the Average row: a mean of means, no median/CI/p
 };
@@ -43,7 +44,10 @@ Cell cell_of(const nlohmann::json& summary, const std::string& method, const std
     const auto& paired = summary.value("paired", nlohmann::json::object());
     for (const std::string& k : {method + "_vs_" + baseline, baseline + "_vs_" + method}) {
       if (paired.contains(k) && paired.at(k).contains(metric)) {
-        c.p = get(paired.at(k).at(metric), "wilcoxon_p");
+        const auto& pj = paired.at(k).at(metric);
+        c.p = get(pj, "wilcoxon_p");
+        c.n_paired = get(pj, "n");
+        c.identical = get(pj, "identical");
         break;
       }
     }
@@ -70,6 +74,12 @@ std::string pval(double p) {
   return buf;
 }
 
+std::string count(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f", x);
+  return buf;
+}
+
 std::string latex_escape(const std::string& s) {
   std::string o;
   for (char ch : s) {
@@ -88,7 +98,10 @@ struct Style {
     if (c.best) mean = latex ? "\\textbf{" + mean + "}" : "**" + mean + "**";
     if (c.mean_only) return mean;
     std::string s = mean + " (" + num(c.median, digits) + ") [" + num(c.lo, digits) + ", " + num(c.hi, digits) + "]";
-    if (std::isfinite(c.p)) s += latex ? ", $p$=" + pval(c.p) : ", p=" + pval(c.p);
+    // every paired difference zero: the two methods did the same thing, a p-value says nothing
+    const bool all_identical = c.n_paired > 0.0 && c.identical == c.n_paired;
+    if (std::isfinite(c.p) && !all_identical) s += latex ? ", $p$=" + pval(c.p) : ", p=" + pval(c.p);
+    if (c.identical > 0.0) s += ", identical in " + count(c.identical) + " of " + count(c.n_paired) + " runs";
     return s;
   }
 };
@@ -206,7 +219,8 @@ void write_all(std::ostream& out, const std::vector<NamedSummary>& summaries, co
   }
   const std::string legend =
       "Cells: mean (median) [95 % bootstrap CI of the mean]; p = two-sided Wilcoxon signed-rank test, paired "
-      "by run, against " + method_display_name(o.baseline) + ". Bold: lowest mean. Runs in which a method "
+      "by run, against " + method_display_name(o.baseline) + " (left out where the two are identical in every "
+      "run). Bold: lowest mean. Runs in which a method "
       "diverged (lost track beyond evaluation.divergence bounds and its own sigmas) stay in its statistics.";
   out << (latex ? "% " : "") << legend << "\n";
   for (const auto& s : summaries) {
@@ -219,16 +233,6 @@ void write_all(std::ostream& out, const std::vector<NamedSummary>& summaries, co
   }
 }
 }  // namespace
-
-std::string method_display_name(const std::string& method) {
-  static const std::map<std::string, std::string> names = {
-      {"lio_only", "Fast-LIO"},       {"gnss_ins", "KF-GINS"},
-      {"baseline", "Baseline"},       {"winta_gil", "WinTA-GIL"},
-      {"gnss_only", "RTKLIB"},        {"no_imu_comp", "No IMU Compensation"},
-      {"no_quality_filter", "No GNSS Quality Filtering"}, {"half_weight", "Reduced Injection Weight"}};
-  const auto it = names.find(method);
-  return it == names.end() ? method : it->second;
-}
 
 void write_summary_markdown(std::ostream& out, const std::vector<NamedSummary>& summaries, const TableOptions& opts) {
   write_all(out, summaries, opts, false);

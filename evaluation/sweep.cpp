@@ -51,7 +51,7 @@ nlohmann::json paired_differences(const std::vector<RunRecord>& sorted, const st
     const PairedComparison c = compare_paired(ca, cb);
     out[metric] = {{"mean_diff", num(s.mean)},      {"ci95", {num(s.ci95_lo), num(s.ci95_hi)}},
                    {"median_diff", num(c.median_diff)}, {"wilcoxon_p", num(c.wilcoxon_p)},
-                   {"win_rate", num(c.win_rate)},    {"n", c.n}};
+                   {"win_rate", num(c.win_rate)},    {"n", c.n}, {"identical", c.identical}};
   }
   return out;
 }

@@ -135,6 +135,7 @@ PairedComparison compare_paired(const std::vector<double>& a, const std::vector<
     fb.push_back(b[i]);
     diff.push_back(a[i] - b[i]);
     if (a[i] < b[i]) ++wins;
+    if (a[i] == b[i]) ++c.identical;
   }
   c.n = fa.size();
   if (c.n == 0) {

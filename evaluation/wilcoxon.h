@@ -43,6 +43,7 @@ struct PairedComparison {
   double wilcoxon_p = 1.0;     // two-sided p of the signed-rank test
   double win_rate = 0.0;       // fraction of pairs with a < b strictly (lower is better for errors)
   double median_diff = 0.0;    // median of a - b
+  std::size_t identical = 0;   // pairs with a == b exactly (the method did the same in that run)
 };
 
 // a, b index-aligned (same run at the same index); NaN/inf pairs are dropped.

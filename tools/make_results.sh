@@ -64,9 +64,8 @@ import json, math, os, statistics, sys
 
 out_dir, res_dir, scen = sys.argv[1], sys.argv[2], sys.argv[3:]
 LABEL = {"building02": "Building02", "street02": "Street02", "seq001": "Seq. 001", "seq002": "Seq. 002", "seq003": "Seq. 003"}
-DISPLAY = {"gnss_only": "RTKLIB (gnss_only)", "lio_only": "Fast-LIO (lio_only)", "gnss_ins": "KF-GINS (gnss_ins)",
-           "baseline": "Baseline", "winta_gil": "WinTA-GIL", "no_imu_comp": "w/o IMU compensation",
-           "no_quality_filter": "w/o GNSS quality filter", "half_weight": "half heading weight"}
+# winta's own names, the published programs as references (one source: evaluation/method_labels.json)
+DISPLAY = {m["id"]: m["label"] for m in json.load(open("evaluation/method_labels.json"))["methods"]}
 # paper numbers (WinTA-GIL.tex Tables II, III; ablation text: -30 % heading RMSE vs baseline)
 PAPER_T2 = {"building02": [0.58, 0.51, 0.68, 0.48], "street02": [1.82, 2.96, 1.34, 0.79], "seq001": [1.89, 3.29, 0.98, 0.91],
             "seq002": [8.09, 2.65, 3.11, 1.88], "seq003": [1.82, 1.73, 1.16, 1.13]}

@@ -28,6 +28,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+# the paired-difference figures are shared with `winta report` (evaluation/report/report_paired.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "evaluation", "report"))
+import report_paired  # noqa: E402
+
 try:
     from scipy.stats import wilcoxon as scipy_wilcoxon
 except ImportError:  # pragma: no cover - Debian 12 python3-scipy is optional
@@ -120,12 +124,13 @@ def paired(runs, a, b, metric, seed):
     if not d:
         return None
     lo, hi = bootstrap_ci(np.asarray(d), seed)
-    verdict = "n<2" if len(d) < 2 else "better" if hi < 0 else "worse" if lo > 0 else "equal"
-    p = wilcoxon_p(d)
-    return {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
-            "ci": (float(lo), float(hi)), "p": p, "verdict": verdict,
-            # marked in the figures: the CI excludes 0 and the signed-rank test agrees
-            "significant": verdict in ("better", "worse") and p < 0.05}
+    c = {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
+         "ci": (float(lo), float(hi)), "p": wilcoxon_p(d), "identical": sum(1 for x in d if x == 0.0)}
+    # verdict from the CI ("identical" when A == B in every run); significant (marked in the
+    # figures): the CI excludes 0 and the signed-rank test agrees
+    c["verdict"] = report_paired.verdict(c)
+    c["significant"] = report_paired.significant(c)
+    return c
 
 
 def label(v):
@@ -344,29 +349,20 @@ def fig_2d(f, k):
     pa, pb = f.params[0], f.params[1]
     la, lb = f.levels(pa), f.levels(pb)
     for a, b in f.pairs:
-        z = np.full((len(lb), len(la)), np.nan)
-        txt = {}
+        cells = {}
         for p in f.points:
             r = f.results.get((p["index"], a, b, k))
-            if not r:
-                continue
-            i, j = lb.index(p["params"][pb]), la.index(p["params"][pa])
-            z[i, j] = r["mean_diff"]
-            txt[(i, j)] = "%.2g%s\np=%.2g" % (r["mean_diff"], "*" if r["significant"] else "", r["p"])
-        if not np.isfinite(z).any():
+            if r:
+                cells[(lb.index(p["params"][pb]), la.index(p["params"][pa]))] = r
+        if not cells:
             continue
-        m = np.nanmax(np.abs(z)) or 1.0
         fig, ax = plt.subplots(figsize=(6.5, 5))
-        im = ax.imshow(z, origin="lower", aspect="auto", cmap="RdBu_r", vmin=-m, vmax=m)
-        for (i, j), t in txt.items():
-            ax.text(j, i, t, ha="center", va="center", fontsize=7, color="w" if abs(z[i, j]) > 0.6 * m else "k")
-        ax.set_xticks(range(len(la)), [label(v) for v in la])
-        ax.set_yticks(range(len(lb)), [label(v) for v in lb])
+        report_paired.draw_heatmap(ax, cells, [label(v) for v in la], [label(v) for v in lb],
+                                   "mean paired difference [deg]")
         ax.set_xlabel(pa)
         ax.set_ylabel(pb)
-        ax.set_title("%s - %s, %s\n(*: 95 %% CI excludes 0 and Wilcoxon p < 0.05; blue: A better)" % (a, b, k),
-                     fontsize=8)
-        fig.colorbar(im, ax=ax, label="mean paired difference [deg]")
+        ax.set_title("%s - %s, %s\n(mean [95 %% CI], p; *: CI excludes 0 and Wilcoxon p < 0.05; blue: A better)" %
+                     (a, b, k), fontsize=8)
         save(fig, os.path.join(f.dir, "heatmap_%s_%s_vs_%s" % (k, a, b)))
 
 
@@ -394,39 +390,24 @@ def fig_sobol(f, k):
 
 
 def fig_summary(factors, out_dir):
-    """Rows: every level of every one-factor sweep; columns: variant x metric vs baseline."""
+    """Rows: every level of every grid factor; columns: variant x metric vs baseline; colour: verdict."""
     cols = [(a, k) for k in METRIC_ORDER for a in VARIANTS]
     cols = [c for c in cols if any((c[0], "baseline") in f.pairs and c[1] in f.metrics for f in factors)]
-    rows = []
-    for f in factors:
-        if f.kind != "grid":
-            continue
-        for p in f.points:
-            rows.append((f, p))
+    rows = [(f, p) for f in factors if f.kind == "grid" for p in f.points]
     if not rows or not cols:
         return False
-    z = np.full((len(rows), len(cols)), np.nan)
-    txt = {}
+    cells = {}
     for i, (f, p) in enumerate(rows):
         for j, (a, k) in enumerate(cols):
             r = f.results.get((p["index"], a, "baseline", k))
-            if not r:
-                continue
-            sign = {"better": -1.0, "worse": 1.0, "equal": 0.0, "n<2": math.nan}[r["verdict"]]
-            # colour: verdict; depth: size of the mean difference relative to the baseline's mean
-            rel = abs(r["mean_diff"]) / max(abs(r["mean_b"]), 1e-9)
-            z[i, j] = sign * min(1.0, 0.25 + rel)
-            txt[(i, j)] = "%+.2g" % r["mean_diff"]
-    fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 3.5, 0.28 * len(rows) + 1.8))
-    ax.imshow(z, aspect="auto", cmap="RdYlGn_r", vmin=-1, vmax=1)
-    for (i, j), t in txt.items():
-        ax.text(j, i, t, ha="center", va="center", fontsize=6)
-    ax.set_xticks(range(len(cols)), ["%s\n%s" % (a, k.replace("_heading_rmse_deg", "").replace("heading_rmse_deg", "whole run"))
-                                     for a, k in cols], fontsize=7)
-    ax.set_yticks(range(len(rows)), ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows], fontsize=6)
-    ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run\n"
-                 "green: better (95 % CI below 0), yellow: equal (CI contains 0), red: worse; "
-                 "depth ~ |diff| / baseline", fontsize=8)
+            if r:
+                cells[(i, j)] = r
+    fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 6.0, 0.28 * len(rows) + 1.8))
+    report_paired.draw_verdicts(ax, cells, ["%s\n%s" % (a, k.replace("_heading_rmse_deg", "").replace(
+        "heading_rmse_deg", "whole run")) for a, k in cols], ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows])
+    n = report_paired.counts(cells)
+    ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run (%s)" % ", ".join(
+        "%s %d" % (v, n[v]) for v in report_paired.VERDICTS if v in n), fontsize=8)
     save(fig, os.path.join(out_dir, "summary"))
     return True
 

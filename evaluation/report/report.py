@@ -14,8 +14,11 @@ Reads (every input is optional; a missing or broken one only drops its figure):
   DIR/series/<run>/meta.json  optional {"motion_onset_s": .., "gnss_outages_s": [[a, b], ..],
                               "position_only": ["gnss_only", ..]}
   DIR/sweep.json              make_sweep_json() output (grid or sampled with "sobol")
-Writes DIR/figures/*.png + *.svg and DIR/report.md embedding them.
-Figures: report_figures.py; input readers: report_io.py (same folder).
+  DIR/series/<run>/events.jsonl  optional: every method's events (WinTA-GIL's windows, refusals, injections)
+Writes DIR/figures/*.png + *.svg, DIR/report.md linking them and DIR/report.html (self-contained:
+figures embedded, tables sortable, no network).
+Figures: report_figures.py, report_decisions.py (WinTA-GIL's decisions), report_paired.py (sweep
+paired differences); page: report_page.py; input readers and method labels: report_io.py.
 """
 import argparse
 import math
@@ -28,8 +31,11 @@ import matplotlib
 matplotlib.use("Agg")
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_figures import fig_distributions, fig_error_vs_time, fig_sweep, fig_trajectory  # noqa: E402
+from report_decisions import batch_counts, counts_table, fig_batch_counts, fig_timeline, representative  # noqa: E402
+from report_figures import fig_distributions, fig_error_vs_time, fig_sweep, fig_trajectory, save  # noqa: E402
 from report_io import HEADLINE, load_json, load_runs, load_series, method_order, name, warn  # noqa: E402
+from report_page import to_html, to_markdown  # noqa: E402
+from report_paired import sweep_figures  # noqa: E402
 
 
 # ---------------------------------------------------------------- page
@@ -43,7 +49,7 @@ def summary_table(summary):
     metrics = [k for k in HEADLINE if any(k in summary["methods"][m] for m in methods)]
     if not methods or not metrics:
         return []
-    lines = ["| method | " + " | ".join(metrics) + " | failed |", "|---" * (len(metrics) + 2) + "|"]
+    rows = []
     for m in methods:
         cells = []
         for k in metrics:
@@ -53,23 +59,50 @@ def summary_table(summary):
                 continue
             ci = s.get("ci95") or [None, None]
             cells.append("%s (%s) [%s, %s]" % (fmt(s.get("mean")), fmt(s.get("median")), fmt(ci[0]), fmt(ci[1])))
-        lines.append("| %s | %s | %s |" % (name(m), " | ".join(cells), summary.get("failures", {}).get(m, 0)))
-    lines.append("")
-    lines.append("Cells: mean (median) [95 % bootstrap CI of the mean] over runs; failed runs excluded.")
+        rows.append([name(m)] + cells + [str(summary.get("failures", {}).get(m, 0))])
+    return [("table", ["method"] + metrics + ["failed"], rows),
+            ("p", "Cells: mean (median) [95 % bootstrap CI of the mean] over runs; failed runs excluded. Method "
+                  "names are winta's own; a published program in parentheses is the one the paper compares with.")]
+
+
+def identical_runs(runs, a, b, metric):
+    """(k, n): runs where a and b both report the metric, and those where the values are equal."""
+    k = n = 0
+    for r in runs:
+        va, vb = (r.get("methods", {}).get(m, {}) for m in (a, b))
+        if va.get("failed", 0) or vb.get("failed", 0):
+            continue
+        x, y = va.get(metric), vb.get(metric)
+        if isinstance(x, (int, float)) and isinstance(y, (int, float)) and math.isfinite(x) and math.isfinite(y):
+            n += 1
+            k += x == y
+    return k, n
+
+
+def paired_table(summary, runs):
     paired = summary.get("paired", {})
     rows = []
-    for key in sorted(paired):
-        if not key.startswith("winta_gil_vs_"):
-            continue
+    prefix = "winta_gil_vs_"
+    for other in method_order([k[len(prefix):] for k in paired if k.startswith(prefix)]):
+        key = prefix + other
         for k in ("heading_rmse_deg", "position_rmse_m", "recovery_heading_rmse_deg"):
             p = paired[key].get(k)
-            if p:
-                rows.append("| %s | %s | %s | %s | %s |" % (name(key[len("winta_gil_vs_"):]), k, fmt(p.get("wilcoxon_p")),
-                                                          fmt(p.get("win_rate")), fmt(p.get("median_diff"))))
-    if rows:
-        lines += ["", "WinTA-GIL against each method (paired by run):", "",
-                  "| other | metric | Wilcoxon p | win rate | median diff |", "|---|---|---|---|---|"] + rows
-    return lines
+            if not p:
+                continue
+            n = p.get("n", 0)
+            ident = p.get("identical")
+            if ident is None and runs:
+                ident, n = identical_runs(runs, "winta_gil", other, k)
+            same = ident is not None and n and ident == n
+            rows.append([name(other), k, str(n), "identical in %s of %s runs" % (ident if ident is not None else "?", n),
+                         "--" if same else fmt(p.get("wilcoxon_p")), "--" if same else fmt(p.get("win_rate")),
+                         fmt(p.get("median_diff"))])
+    if not rows:
+        return []
+    return [("h2", "WinTA-GIL against each method, paired by run"),
+            ("table", ["other", "metric", "runs", "identical runs", "Wilcoxon p", "win rate", "median diff"], rows),
+            ("p", "Differences WinTA-GIL - other per run (negative: WinTA-GIL lower). Where the two are identical in "
+                  "every run no test is made (--). Win rate: fraction of runs with a strictly lower WinTA-GIL value.")]
 
 
 def main():
@@ -83,54 +116,76 @@ def main():
         return 2
     figdir = os.path.join(d, "figures")
     os.makedirs(figdir, exist_ok=True)
-    made, notes = [], []
+    made, notes, captions = [], [], {}
 
     def step(label, fn):
         try:
-            fn()
+            return fn()
         except Exception as e:  # noqa: BLE001 - one broken input must not stop the page
             warn("%s failed: %s" % (label, e))
             traceback.print_exc(file=sys.stderr)
-            notes.append("- %s: skipped (%s)" % (label, e))
+            notes.append("%s: skipped (%s)" % (label, e))
+            return None
 
     summary, runs, series, sweep = None, [], [], None
     try:
         summary = load_json(os.path.join(d, "summary.json"))
     except Exception as e:  # noqa: BLE001
-        notes.append("- summary.json unreadable (%s)" % e)
+        notes.append("summary.json unreadable (%s)" % e)
     step("runs.jsonl", lambda: runs.extend(load_runs(os.path.join(d, "runs.jsonl"))))
     step("series", lambda: series.extend(load_series(d, args.max_series_runs)))
     try:
         sweep = load_json(os.path.join(d, "sweep.json"))
     except Exception as e:  # noqa: BLE001
-        notes.append("- sweep.json unreadable (%s)" % e)
+        notes.append("sweep.json unreadable (%s)" % e)
+    n_total = (summary or {}).get("runs", {}).get("total") or (len(runs) if runs else None)
+
+    def fig(label, fn):
+        n = len(made)
+        cap = step(label, fn)
+        if len(made) > n and cap:
+            captions[made[-1]] = cap
 
     if series:
-        step("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading"))
-        step("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position"))
-        step("trajectory", lambda: fig_trajectory(series[0], figdir, made))
+        fig("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading", n_total))
+        fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", n_total))
+        rep = representative(series, runs)
+        if rep is not None:
+            fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save))
+        fig("trajectory", lambda: fig_trajectory(series[0], figdir, made))
+    counts = batch_counts(runs) if runs else {}
+    if counts:
+        fig("WinTA-GIL counts", lambda: fig_batch_counts(counts, figdir, made, save))
     if runs:
         step("distributions", lambda: fig_distributions(runs, figdir, made))
     if sweep:
         step("sweep", lambda: fig_sweep(sweep, figdir, made))
+        for stem, cap in step("sweep paired", lambda: sweep_figures(sweep, figdir, made, save)) or []:
+            captions[stem] = cap
 
-    page = ["# winta report: %s" % os.path.basename(os.path.abspath(d)), ""]
+    blocks = [("h1", "winta report: %s" % os.path.basename(os.path.abspath(d)))]
     if summary:
         r = summary.get("runs", {})
-        page += ["Runs: %s total, %s ok, %s failed." % (r.get("total", "?"), r.get("ok", "?"), r.get("failed", "?")), ""]
-        step("summary table", lambda: page.extend(summary_table(summary)))
-        page.append("")
+        blocks.append(("p", "Runs: %s total, %s ok, %s failed." % (r.get("total", "?"), r.get("ok", "?"),
+                                                                  r.get("failed", "?"))))
+        blocks += step("summary table", lambda: summary_table(summary)) or []
+        blocks += step("paired table", lambda: paired_table(summary, runs)) or []
     elif runs:
-        page += ["%d runs in runs.jsonl (no summary.json)." % len(runs), ""]
+        blocks.append(("p", "%d runs in runs.jsonl (no summary.json)." % len(runs)))
+    if counts:
+        header, rows = counts_table(counts)
+        blocks += [("h2", "WinTA-GIL decisions per run (mean over runs)"), ("table", header, rows)]
     for stem in made:
-        page += ["## " + stem.replace("_", " "), "", "![%s](figures/%s.png)" % (stem, stem), ""]
+        blocks += [("h2", stem.replace("_", " ")), ("fig", stem, captions.get(stem, ""))]
     if not made:
-        page += ["No figures: no series/, runs.jsonl or sweep.json found.", ""]
+        blocks.append(("p", "No figures: no series/, runs.jsonl or sweep.json found."))
     if notes:
-        page += ["## Notes", ""] + notes + [""]
+        blocks += [("h2", "Notes"), ("table", ["note"], [[n] for n in notes])]
     with open(os.path.join(d, "report.md"), "w") as f:
-        f.write("\n".join(page))
-    print("report.py: wrote %s with %d figures" % (os.path.join(d, "report.md"), len(made)))
+        f.write(to_markdown(blocks))
+    with open(os.path.join(d, "report.html"), "w") as f:
+        f.write(to_html(blocks, figdir))
+    print("report.py: wrote %s and report.html with %d figures" % (os.path.join(d, "report.md"), len(made)))
     return 0
 
 

@@ -7,7 +7,7 @@ import warnings
 import matplotlib.pyplot as plt
 import numpy as np
 
-from report_io import HEADLINE, STATUS_COLORS, method_order, name
+from report_io import HEADLINE, STATUS_COLORS, color, is_ablation, method_order, name
 
 # ---------------------------------------------------------------- figures
 
@@ -24,45 +24,108 @@ def shade_outages(ax, outages, onset):
                    zorder=0, lw=0)
 
 
-def fig_error_vs_time(series, figdir, made, kind):
+def outage_rug(ax, series, t_hi):
+    """One row per run with series: its GNSS outage windows as bars (outages differ between runs)."""
+    for i, s in enumerate(series):
+        for a, b in s.outages:
+            b = b if math.isfinite(b) else t_hi + s.onset
+            ax.broken_barh([(a - s.onset, b - a)], (i + 0.1, 0.8), color="0.45", lw=0)
+    ax.set_ylim(0, max(1, len(series)))
+    ax.set_yticks([])
+    ax.set_ylabel("outages\n(%d runs)" % len(series), fontsize=7, rotation=0, ha="right", va="center")
+    ax.grid(alpha=0.3, axis="x")
+
+
+def error_curves(series, m, kind, grid):
+    curves = []
+    for s in series:
+        if m not in s.methods:
+            continue
+        t, e = s.heading_error_deg(m) if kind == "heading" else s.position_error_m(m)
+        if len(t) < 2:
+            continue
+        curves.append(np.abs(np.interp(grid, t, e, left=np.nan, right=np.nan)))
+    return np.array(curves)
+
+
+def band(c):
+    with warnings.catch_warnings():  # all-NaN columns where no run covers the time
+        warnings.simplefilter("ignore")
+        return np.nanmedian(c, axis=0), np.nanpercentile(c, 5, axis=0), np.nanpercentile(c, 95, axis=0)
+
+
+def series_caption(n_series, n_total):
+    """How many runs the time-series figures show, and how to get all of them."""
+    if n_total and n_total > n_series:
+        return ("%d of the batch's %d runs have saved time series (the first monte_carlo.series_runs runs); "
+                "rerun with --set monte_carlo.series_runs=%d to save and plot all of them." % (n_series, n_total, n_total))
+    return "All %d runs of the batch have saved time series." % n_series
+
+
+def fig_error_vs_time(series, figdir, made, kind, n_total=None):
+    """Top: the median |error| of every method on a log axis (ablations thin and dashed), with the
+    outage windows of every plotted run as a rug below it. Bottom: one small panel per main
+    method with its 5-95 % band over the runs (the other medians in grey), so that no two bands
+    overlap. Returns the caption."""
     methods = method_order({m for s in series for m in s.methods if kind == "position" or m not in s.position_only})
     if not methods:
-        return
-    fig, ax = plt.subplots(figsize=(8, 4))
+        return None
     t_lo = min(s.truth[0, 0] - s.onset for s in series)
     t_hi = max(s.truth[-1, 0] - s.onset for s in series)
     grid = np.linspace(t_lo, t_hi, 1000)
+    stats = {}
     for m in methods:
-        curves = []
-        for s in series:
-            if m not in s.methods:
-                continue
-            t, e = s.heading_error_deg(m) if kind == "heading" else s.position_error_m(m)
-            if len(t) < 2:
-                continue
-            c = np.interp(grid, t, e, left=np.nan, right=np.nan)
-            curves.append(np.abs(c) if kind == "heading" and len(series) > 1 else c)
-        if not curves:
-            continue
-        c = np.array(curves)
-        with warnings.catch_warnings():  # all-NaN columns where no run covers the time
-            warnings.simplefilter("ignore")
-            med = np.nanmedian(c, axis=0)
-            lo, hi = np.nanpercentile(c, 5, axis=0), np.nanpercentile(c, 95, axis=0)
-        line, = ax.plot(grid, med, lw=1.2, label=name(m))
-        if len(curves) > 1:
-            ax.fill_between(grid, lo, hi, color=line.get_color(), alpha=0.2, lw=0)
-    shade_outages(ax, series[0].outages, series[0].onset)
-    ax.set_xlabel("time since motion onset [s]")
-    if kind == "heading":
-        ax.set_ylabel("|heading error| [deg]" if len(series) > 1 else "heading error [deg]")
-        ax.set_title("Heading error (median, 5-95 %% band over %d runs; grey: GNSS outage of run 1)" % len(series))
-    else:
-        ax.set_ylabel("position error [m]")
-        ax.set_title("3-D position error (median, 5-95 %% band over %d runs)" % len(series))
+        c = error_curves(series, m, kind, grid)
+        if len(c):
+            stats[m] = band(c) + (len(c),)
+    if not stats:
+        return None
+    main = [m for m in stats if not is_ablation(m)]
+    multi = len(series) > 1 and len(main) > 0
+    ncol = max(1, min(len(main), 3)) if multi else 1
+    nrow = (len(main) + ncol - 1) // ncol if multi else 0
+    fig = plt.figure(figsize=(10, 6.0 + 2.2 * nrow))
+    outer = fig.add_gridspec(2 if nrow else 1, 1, height_ratios=[5.5, 2.2 * nrow] if nrow else [1], hspace=0.22)
+    top = outer[0].subgridspec(2, 1, height_ratios=[4, 1 if len(series) < 20 else 1.5], hspace=0.06)
+    ax = fig.add_subplot(top[0])
+    rug = fig.add_subplot(top[1], sharex=ax)
+    panels = outer[1].subgridspec(nrow, ncol, hspace=0.45, wspace=0.08) if nrow else None
+    pos = np.concatenate([v[0][np.isfinite(v[0]) & (v[0] > 0)] for v in stats.values()])
+    y_lo = max(np.percentile(pos, 1) / 3.0, 1e-4) if len(pos) else 1e-3
+    for m, (med, lo, hi, n) in stats.items():
+        secondary = is_ablation(m)
+        ax.plot(grid, med, color=color(m), lw=0.9 if secondary else 1.7, ls="--" if secondary else "-",
+                alpha=0.85 if secondary else 1.0, zorder=2 if secondary else 3, label=name(m))
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=y_lo)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    unit = "deg" if kind == "heading" else "m"
+    what = "|heading error|" if kind == "heading" else "3-D position error"
+    ax.set_ylabel("%s [%s]" % (what, unit))
+    ax.legend(fontsize=7, ncol=3, loc="lower center", bbox_to_anchor=(0.5, 1.01), frameon=False)
+    plt.setp(ax.get_xticklabels(), visible=False)
+    runs_txt = "%d runs" % len(series) if len(series) > 1 else "run %s" % os.path.basename(series[0].dir)
+    fig.suptitle("%s, median over %s (log axis; ablations dashed)" % (what, runs_txt), fontsize=10, y=0.995)
+    outage_rug(rug, series, t_hi)
+    rug.set_xlabel("time since motion onset [s]")
+    for k, m in enumerate(main if multi else []):
+        sub = fig.add_subplot(panels[k // ncol, k % ncol], sharex=ax, sharey=ax)
+        med, lo, hi, n = stats[m]
+        for o in main:
+            if o != m:
+                sub.plot(grid, stats[o][0], color="0.75", lw=0.7, zorder=1)
+        sub.fill_between(grid, np.maximum(lo, y_lo), hi, color=color(m), alpha=0.25, lw=0, zorder=2)
+        sub.plot(grid, med, color=color(m), lw=1.4, zorder=3)
+        sub.set_title("%s (%d runs)" % (name(m), n), fontsize=8, color=color(m))
+        sub.grid(alpha=0.3)
+        sub.tick_params(labelsize=7)
+        if k % ncol:
+            plt.setp(sub.get_yticklabels(), visible=False)
     save(fig, figdir, kind + "_error_vs_time", made)
+    bands = (" Small panels: each main method's median and 5-95 %% band over the runs, the other medians in "
+             "grey." if multi else "")
+    return ("%s of every method, median over %s, on a log axis; the rug marks each plotted run's GNSS outages.%s "
+            "%s" % (what[0].upper() + what[1:], runs_txt, bands, series_caption(len(series), n_total)))
 
 
 def fig_trajectory(s, figdir, made):
@@ -75,7 +138,8 @@ def fig_trajectory(s, figdir, made):
             ax.plot(gt[k, 2], gt[k, 1], color="0.6", lw=6, alpha=0.6, zorder=0)
     for m in method_order(s.methods):
         p = s.methods[m]
-        ax.plot(p[:, 2], p[:, 1], lw=1.0, label=name(m))
+        ax.plot(p[:, 2], p[:, 1], lw=0.8 if is_ablation(m) else 1.2, ls="--" if is_ablation(m) else "-",
+                color=color(m), label=name(m))
     by_status = {}
     for e in s.gnss:
         if "p_n_m" in e:
@@ -115,12 +179,16 @@ def fig_distributions(runs, figdir, made):
             continue
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
         ax1.boxplot([v for _, v in data], labels=[name(m) for m, _ in data], showfliers=True)
+        for tick, (m, _) in zip(ax1.get_xticklabels(), data):
+            tick.set_color(color(m))
         ax1.set_ylabel(metric)
         ax1.grid(alpha=0.3, axis="y")
-        ax1.tick_params(axis="x", rotation=30)
+        ax1.tick_params(axis="x", rotation=35, labelsize=7)
+        plt.setp(ax1.get_xticklabels(), ha="right")
         for m, v in data:
             x = np.sort(v)
-            ax2.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=name(m))
+            ax2.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=name(m), color=color(m),
+                     ls="--" if is_ablation(m) else "-", lw=0.9 if is_ablation(m) else 1.4)
         ax2.set_xlabel(metric)
         ax2.set_ylabel("fraction of runs")
         ax2.grid(alpha=0.3)
@@ -182,7 +250,8 @@ def fig_sweep(sweep, figdir, made, method="winta_gil"):
                     hi = np.array([(p["methods"].get(m, {}).get(k, {}).get("ci95") or [None, None])[1] for p in points],
                                   dtype=float)
                     o = np.argsort(xs)
-                    line, = ax.plot(xs[o], ys[o], marker="o", label=name(m))
+                    line, = ax.plot(xs[o], ys[o], marker="o", label=name(m), color=color(m),
+                                    ls="--" if is_ablation(m) else "-")
                     ax.fill_between(xs[o], lo[o], hi[o], color=line.get_color(), alpha=0.2, lw=0)
                 if not numeric:
                     ax.set_xticks(range(len(lv)), [label_of(v) for v in lv])

@@ -6,13 +6,20 @@ import sys
 
 import numpy as np
 
-DISPLAY = {
-    "lio_only": "Fast-LIO", "gnss_ins": "KF-GINS", "baseline": "Baseline", "winta_gil": "WinTA-GIL",
-    "gnss_only": "RTKLIB", "no_imu_comp": "No IMU Comp.", "no_quality_filter": "No GNSS QF",
-    "half_weight": "Half weight", "winta_gil_consistent": "WinTA-GIL (consistent)",
-}
-ORDER = ["winta_gil", "winta_gil_consistent", "baseline", "gnss_ins", "lio_only", "gnss_only", "no_imu_comp", "no_quality_filter",
-         "half_weight"]
+
+def _load_labels():
+    """Display names and roles: evaluation/method_labels.json, the file the C++ tables embed."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "method_labels.json")
+    with open(path) as f:
+        methods = json.load(f)["methods"]
+    return {m["id"]: m["label"] for m in methods}, {m["id"]: m["role"] for m in methods}, [m["id"] for m in methods]
+
+
+DISPLAY, ROLE, ORDER = _load_labels()
+# one colour per method, the same in every figure (tab10 order; ablations in muted tones)
+COLORS = {"winta_gil": "#d62728", "winta_gil_consistent": "#9467bd", "baseline": "#1f77b4", "gnss_ins": "#2ca02c",
+          "lio_only": "#ff7f0e", "gnss_only": "#8c564b", "no_imu_comp": "#7f7f7f", "no_quality_filter": "#bcbd22",
+          "half_weight": "#17becf"}
 STATUS_COLORS = {"fix": "lime", "float": "gold", "dgps": "cyan", "single": "red",
                  "none": "black"}
 HEADLINE = ["heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "recovery_heading_rmse_deg",
@@ -21,6 +28,14 @@ HEADLINE = ["heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "
 
 def name(m):
     return DISPLAY.get(m, m)
+
+
+def color(m):
+    return COLORS.get(m, "#e377c2")
+
+
+def is_ablation(m):
+    return ROLE.get(m) == "ablation"
 
 
 def method_order(methods):
@@ -128,6 +143,8 @@ class Series:
                 except (OSError, ValueError) as e:
                     warn("%s: %s" % (fn, e))
         self.gnss = load_gnss(os.path.join(run_dir, "gnss.jsonl"))
+        # events.jsonl (winta mc writes it beside the series; winta run beside its .tum files)
+        self.events = load_gnss(os.path.join(run_dir, "events.jsonl"))
         if "gnss_outages_s" in self.meta:
             self.outages = [(a, math.inf if b is None else b) for a, b in self.meta["gnss_outages_s"]]
         else:

@@ -78,17 +78,70 @@ TEST(SummaryTables, MarkdownAndLatexLayout) {
   write_summary_markdown(md, {{"Seq_001", s}, {"Street02", s}});
   write_summary_latex(tex, {{"Seq_001", s}});
   const std::string m = md.str(), t = tex.str();
-  EXPECT_NE(m.find("| Dataset | Fast-LIO | KF-GINS | Baseline | WinTA-GIL |"), std::string::npos) << m;
+  // winta's own names, the published programs only as references
+  EXPECT_NE(m.find("| Dataset | LIO only (paper: Fast-LIO) | GNSS/INS EKF (KF-GINS-style) | "
+                   "Baseline (GNSS/IMU/LiDAR EKF) | WinTA-GIL | WinTA-GIL (consistent) |"),
+            std::string::npos) << m;
+  EXPECT_EQ(m.find("| Fast-LIO"), std::string::npos) << m;
+  EXPECT_EQ(m.find("| KF-GINS"), std::string::npos) << m;
   EXPECT_NE(m.find("| Average |"), std::string::npos);
-  EXPECT_NE(m.find("| Average | 2.24 | 1.75 | 1.12 | **0.56** |"), std::string::npos) << m;
+  EXPECT_NE(m.find("| Average | 2.24 | 1.75 | 1.12 | **0.56** | -- |"), std::string::npos) << m;
   EXPECT_NE(m.find("| Method | Position (m) | Yaw (deg) |"), std::string::npos) << m;
-  // RTKLIB has no yaw: "--"; constant paired differences over 10 runs: exact p = 2 / 2^10
-  EXPECT_NE(m.find("| RTKLIB | 1.26 (1.26) [1.26, 1.26], p=0.002 | -- |"), std::string::npos) << m;
+  // the RTK solution has no yaw: "--"; constant paired differences over 10 runs: exact p = 2 / 2^10
+  EXPECT_NE(m.find("| RTK solution (paper: RTKLIB) | 1.26 (1.26) [1.26, 1.26], p=0.002 | -- |"), std::string::npos)
+      << m;
   EXPECT_NE(m.find("| WinTA-GIL | **0.06** (0.06) [0.06, 0.06], p=0.002 |"), std::string::npos) << m;
   EXPECT_NE(t.find("\\toprule"), std::string::npos);
   EXPECT_NE(t.find("Seq\\_001"), std::string::npos);
   EXPECT_NE(t.find("\\textbf{"), std::string::npos);
-  EXPECT_EQ(method_display_name("gnss_ins"), "KF-GINS");
+  EXPECT_EQ(method_display_name("gnss_ins"), "GNSS/INS EKF (KF-GINS-style)");
+  EXPECT_EQ(method_display_name("not_a_method"), "not_a_method");
+}
+
+// Every method of method_id.h has a label that is not a peer program's name alone.
+TEST(MethodLabels, NineMethodsWithHonestNames) {
+  const auto& labels = method_labels();
+  ASSERT_EQ(labels.size(), 9u);
+  for (const char* peer : {"Fast-LIO", "KF-GINS", "RTKLIB"}) {
+    for (const auto& l : labels) {
+      EXPECT_NE(l.label, peer) << l.id;
+      const auto at = l.label.find(peer);
+      if (at != std::string::npos)  // only as a reference inside parentheses
+        EXPECT_TRUE(l.label.find('(') < at && l.label.find(')') > at) << l.label;
+    }
+  }
+  int ablations = 0;
+  for (const auto& l : labels) ablations += l.role == MethodRole::Ablation;
+  EXPECT_EQ(ablations, 3);
+  EXPECT_EQ(method_display_name("winta_gil_consistent"), "WinTA-GIL (consistent)");
+}
+
+// An ablation that changes nothing: "identical in 10 of 10 runs" and no p-value; one that
+// changes 7 runs of 10: its p-value and "identical in 3 of 10 runs".
+TEST(SummaryTables, IdenticalRunsAreSaidAndNotTested) {
+  auto batch = make_batch(10);
+  for (auto& r : batch) {
+    r.methods["no_quality_filter"] = r.methods["baseline"];
+    r.methods["half_weight"] = r.methods["baseline"];
+    if (r.run >= 3) r.methods["half_weight"]["heading_rmse_deg"] *= 0.9;
+  }
+  const nlohmann::json s = summarize_batch(batch);
+  EXPECT_EQ(s["paired"]["baseline_vs_no_quality_filter"]["heading_rmse_deg"]["identical"], 10);
+  EXPECT_EQ(s["paired"]["baseline_vs_half_weight"]["heading_rmse_deg"]["identical"], 3);
+  EXPECT_EQ(s["paired"]["winta_gil_vs_baseline"]["heading_rmse_deg"]["identical"], 0);
+  std::ostringstream md;
+  write_summary_markdown(md, {{"S", s}});
+  const std::string m = md.str();
+  const auto row = [&](const std::string& label) {
+    const auto a = m.find("| " + label + " |", m.find("### Ablation"));
+    return a == std::string::npos ? std::string() : m.substr(a, m.find('\n', a) - a);
+  };
+  const std::string nqf = row("Ablation: no GNSS quality filter"), hw = row("Ablation: half injection weight");
+  ASSERT_FALSE(nqf.empty()) << m;
+  ASSERT_FALSE(hw.empty()) << m;
+  EXPECT_EQ(nqf.find("p="), std::string::npos) << nqf;
+  EXPECT_NE(nqf.find("identical in 10 of 10 runs"), std::string::npos) << nqf;
+  EXPECT_NE(hw.find("p=0.016, identical in 3 of 10 runs"), std::string::npos) << hw;
 }
 
 }  // namespace

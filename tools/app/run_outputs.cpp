@@ -15,6 +15,21 @@ namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
+std::string events_jsonl(const RunResult& run) {
+  std::ostringstream ev;
+  for (const auto& m : run.methods) {
+    for (const auto& e : m.result.events) {
+      json j = {{"t_s", e.t_s}, {"method", e.method.empty() ? m.name : e.method}, {"kind", e.kind}};
+      json values = json::object();
+      for (const auto& [k, v] : e.values) values[k] = number_or_null(v);
+      j["values"] = values;
+      if (!e.note.empty()) j["note"] = e.note;
+      ev << j.dump() << "\n";
+    }
+  }
+  return ev.str();
+}
+
 Trajectory truth_as_trajectory(const TruthTrajectory& truth, double rate_hz) {
   Trajectory t;
   t.method = "truth";
@@ -107,18 +122,7 @@ void write_run_outputs(const std::string& dir, const Scenario& scenario, const R
   metrics["methods"] = methods;
   io::write_file_atomic(dir + "/metrics.json", metrics.dump(2) + "\n");
 
-  std::ostringstream ev;
-  for (const auto& m : run.methods) {
-    for (const auto& e : m.result.events) {
-      json j = {{"t_s", e.t_s}, {"method", e.method.empty() ? m.name : e.method}, {"kind", e.kind}};
-      json values = json::object();
-      for (const auto& [k, v] : e.values) values[k] = number_or_null(v);
-      j["values"] = values;
-      if (!e.note.empty()) j["note"] = e.note;
-      ev << j.dump() << "\n";
-    }
-  }
-  io::write_file_atomic(dir + "/events.jsonl", ev.str());
+  io::write_file_atomic(dir + "/events.jsonl", events_jsonl(run));
 
   std::ostringstream gn;
   for (const auto& g : run.gnss)

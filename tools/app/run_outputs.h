@@ -12,6 +12,10 @@ namespace winta::app {
 
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& run);
 
+// Every method's events (WinTA-GIL's windows, refusals and injections, filter updates), one JSON
+// object per line: {"t_s", "method", "kind", "values": {..}, "note"}; the text of events.jsonl.
+std::string events_jsonl(const RunResult& run);
+
 // The resolved scenario, written once per output directory.
 void write_resolved_scenario(const std::string& dir, const Scenario& scenario);
 
