@@ -65,6 +65,23 @@ def summary_table(summary):
                   "names are winta's own; a published program in parentheses is the one the paper compares with.")]
 
 
+TITLES = {"heading_error_vs_time": "Heading error over time", "position_error_vs_time": "Position error over time",
+          "winta_decisions_timeline": "WinTA-GIL decisions in one run", "trajectory": "Trajectory of one run",
+          "winta_decisions_batch": "WinTA-GIL decisions over the batch",
+          "paired_verdicts": "Where each WinTA-GIL variant is better, equal or worse"}
+
+
+def title_of(stem):
+    if stem in TITLES:
+        return TITLES[stem]
+    for prefix, what in (("dist_", "Distribution of "), ("paired_heatmap_", "Paired difference per sweep point: "),
+                         ("sweep_", "Sweep: "), ("heatmap_", "Sweep heat map: "), ("tornado_sobol_", "Sobol indices: "),
+                         ("tornado_", "Sweep tornado: ")):
+        if stem.startswith(prefix):
+            return what + stem[len(prefix):]
+    return stem.replace("_", " ")
+
+
 def identical_runs(runs, a, b, metric):
     """(k, n): runs where a and b both report the metric, and those where the values are equal."""
     k = n = 0
@@ -176,7 +193,7 @@ def main():
         header, rows = counts_table(counts)
         blocks += [("h2", "WinTA-GIL decisions per run (mean over runs)"), ("table", header, rows)]
     for stem in made:
-        blocks += [("h2", stem.replace("_", " ")), ("fig", stem, captions.get(stem, ""))]
+        blocks += [("h2", title_of(stem)), ("fig", stem, captions.get(stem, ""))]
     if not made:
         blocks.append(("p", "No figures: no series/, runs.jsonl or sweep.json found."))
     if notes:

@@ -9,9 +9,9 @@ import html
 import os
 
 SORT_JS = """
-document.querySelectorAll("table.sortable th").forEach(function (th, col) {
+document.querySelectorAll("table.sortable th").forEach(function (th) {
   th.addEventListener("click", function () {
-    var body = th.closest("table").tBodies[0], rows = Array.from(body.rows);
+    var col = th.cellIndex, body = th.closest("table").tBodies[0], rows = Array.from(body.rows);
     var dir = th.dataset.dir === "asc" ? -1 : 1;
     th.closest("tr").querySelectorAll("th").forEach(function (h) { delete h.dataset.dir; });
     th.dataset.dir = dir > 0 ? "asc" : "desc";
@@ -27,6 +27,7 @@ document.querySelectorAll("table.sortable th").forEach(function (th, col) {
 
 CSS = """
 body { font-family: sans-serif; max-width: 1100px; margin: 1em auto; padding: 0 1em; color: #222; }
+.scroll { overflow-x: auto; }
 table { border-collapse: collapse; margin: 0.5em 0 1em; font-size: 0.85em; }
 th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; }
 th { background: #eee; cursor: pointer; user-select: none; }
@@ -70,10 +71,10 @@ def to_html(blocks, figdir):
         elif b[0] == "p":
             out.append("<p>%s</p>" % html.escape(b[1]))
         elif b[0] == "table":
-            out.append('<table class="sortable"><thead><tr>' +
+            out.append('<div class="scroll"><table class="sortable"><thead><tr>' +
                        "".join("<th>%s</th>" % html.escape(str(h)) for h in b[1]) + "</tr></thead><tbody>")
             out += ["<tr>" + "".join("<td>%s</td>" % html.escape(str(c)) for c in r) + "</tr>" for r in b[2]]
-            out.append("</tbody></table>")
+            out.append("</tbody></table></div>")
         elif b[0] == "fig":
             with open(os.path.join(figdir, b[1] + ".png"), "rb") as f:
                 data = base64.b64encode(f.read()).decode("ascii")

@@ -79,7 +79,7 @@ def draw_heatmap(ax, cells, xlabels, ylabels, label):
     plt.colorbar(im, ax=ax, label=label)
 
 
-def draw_verdicts(ax, cells, xlabels, ylabels):
+def draw_verdicts(ax, cells, xlabels, ylabels, xrotation=0):
     """cells: {(row, col): cell}; colour = verdict, text = mean difference (* significant)."""
     z = np.full((len(ylabels), len(xlabels)), np.nan)
     for (i, j), c in cells.items():
@@ -89,7 +89,7 @@ def draw_verdicts(ax, cells, xlabels, ylabels):
     for (i, j), c in cells.items():
         t = "=" if verdict(c) == "identical" else "%+.2g%s" % (c["mean_diff"], "*" if significant(c) else "")
         ax.text(j, i, t, ha="center", va="center", fontsize=6.5)
-    ax.set_xticks(range(len(xlabels)), xlabels, fontsize=7)
+    ax.set_xticks(range(len(xlabels)), xlabels, fontsize=7, rotation=xrotation, ha="right" if xrotation else "center")
     ax.set_yticks(range(len(ylabels)), ylabels, fontsize=7)
     handles = [plt.Rectangle((0, 0), 1, 1, fc=VERDICT_COLORS[v], ec="k", lw=0.4) for v in VERDICTS[:4]]
     ax.legend(handles, ["better (CI < 0)", "equal (CI contains 0)", "worse (CI > 0)", "identical in every run"],
@@ -152,6 +152,7 @@ def sweep_figures(sweep, figdir, made, save):
     if sweep.get("kind") != "grid" or not points or not cells or len(params) > 2:
         return []
     out = []
+    n_min = min((c["n"] for per in cells.values() for c in per.values() if c.get("n")), default=0)
     pairs = [pr for pr in ((a, b) for a in VARIANTS for b in REFERENCES) if any(pr == c[0] for c in cells)]
     metrics = [k for k in SWEEP_METRICS if any(k == c[1] for c in cells)]
     unit = lambda k: "m" if k.endswith("_m") else "deg"  # noqa: E731
@@ -164,47 +165,59 @@ def sweep_figures(sweep, figdir, made, save):
                     p = next(q for q in points if q["index"] == idx)
                     grid[(i, lv.index(p["params"][params[0]]))] = c
             fig, ax = plt.subplots(figsize=(1.3 * len(lv) + 4.5, 0.8 * len(pairs) + 1.8))
-            draw_heatmap(ax, grid, [_label(v) for v in lv], [pair_label(*pr) for pr in pairs],
-                         "mean paired difference [%s]" % unit(k))
+            draw_heatmap(ax, grid, [_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
+                         "A - B [%s]" % unit(k))
             ax.set_xlabel(params[0])
             stems = [("paired_heatmap_" + k, ax)]
         else:
             pa, pb = params
             la, lb = _levels(points, pa), _levels(points, pb)
-            fig, axes = plt.subplots(1, len(pairs), figsize=(5.2 * len(pairs), 0.55 * len(lb) + 2.5), squeeze=False)
-            for ax, pr in zip(axes[0], pairs):
-                grid = {}
-                for idx, c in cells.get((pr, k), {}).items():
+            vs = [a for a in VARIANTS if any(pr[0] == a for pr in pairs)]
+            rs = [b for b in REFERENCES if any(pr[1] == b for pr in pairs)]
+            fig, axes = plt.subplots(len(vs), len(rs), figsize=(5.6 * len(rs), 0.5 * len(lb) * len(vs) + 2.6 * len(vs)),
+                                     squeeze=False)
+            for (r, a), (c, b) in ((x, y) for x in enumerate(vs) for y in enumerate(rs)):
+                ax, grid = axes[r][c], {}
+                for idx, cell in cells.get(((a, b), k), {}).items():
                     p = next(q for q in points if q["index"] == idx)
-                    grid[(lb.index(p["params"][pb]), la.index(p["params"][pa]))] = c
-                draw_heatmap(ax, grid, [_label(v) for v in la], [_label(v) for v in lb],
-                             "mean paired difference [%s]" % unit(k))
-                ax.set_xlabel(pa)
-                ax.set_ylabel(pb)
-                ax.set_title(pair_label(*pr), fontsize=8)
+                    grid[(lb.index(p["params"][pb]), la.index(p["params"][pa]))] = cell
+                if not grid:
+                    ax.set_visible(False)
+                    continue
+                draw_heatmap(ax, grid, [_label(v) for v in la], [_label(v) for v in lb], "A - B [%s]" % unit(k))
+                ax.set_xlabel(pa, fontsize=8)
+                ax.set_ylabel(pb if c == 0 else "", fontsize=8)
+                ax.set_title("A = %s, B = %s" % (name(a), name(b)), fontsize=8)
+            fig.tight_layout(rect=(0, 0, 1, 0.95))
             stems = [("paired_heatmap_" + k, axes[0][0])]
         fig.suptitle("%s: paired difference A - B per point (blue: A lower), 95 %% CI, Wilcoxon p; "
                      "* and bold: CI excludes 0 and p < 0.05" % k, fontsize=8)
         save(fig, figdir, stems[0][0], made)
         out.append((stems[0][0], "Paired difference of %s, run by run with common random numbers, per sweep point: "
-                    "mean [95 %% bootstrap CI], two-sided Wilcoxon signed-rank p (sweep.json)." % k))
-    # one figure: every point x every (pair, metric), coloured by verdict
-    cols = [(pr, k) for k in metrics for pr in pairs if (pr, k) in cells]
+                    "mean [95 %% bootstrap CI], two-sided Wilcoxon signed-rank p (sweep.json).%s" % (
+                        k, " With %d runs a point, p cannot go below %.2g: more runs are needed for significance."
+                        % (n_min, 2.0 / 2 ** n_min) if 0 < n_min < 10 else "")))
+    # one figure: every (pair, metric) (rows) x every point (columns), coloured by verdict
+    rows = [(pr, k) for k in metrics for pr in pairs if (pr, k) in cells]
     labels = [", ".join("%s=%s" % (q.split(".")[-1], _label(p["params"][q])) for q in params if q in p["params"])
               for p in points]
     grid = {}
-    for j, col in enumerate(cols):
-        for i, p in enumerate(points):
-            if p["index"] in cells[col]:
-                grid[(i, j)] = cells[col][p["index"]]
-    fig, ax = plt.subplots(figsize=(1.25 * len(cols) + 5.5, 0.32 * len(points) + 2.4))
-    draw_verdicts(ax, grid, ["%s\nvs %s\n%s" % (name(a), name(b), k.replace("_heading_rmse_deg", "").replace(
-        "heading_rmse_deg", "heading").replace("_rmse_m", "")) for (a, b), k in cols], labels)
+    for i, row in enumerate(rows):
+        for j, p in enumerate(points):
+            if p["index"] in cells[row]:
+                grid[(i, j)] = cells[row][p["index"]]
+    short = {"heading_rmse_deg": "heading RMSE", "startup_heading_rmse_deg": "startup heading RMSE",
+             "recovery_heading_rmse_deg": "recovery heading RMSE", "position_rmse_m": "position RMSE"}
+    fig, ax = plt.subplots(figsize=(0.9 * len(points) + 7.5, 0.34 * len(rows) + 2.2))
+    draw_verdicts(ax, grid, labels, ["%s: %s vs %s" % (short.get(k, k), name(a), name(b)) for (a, b), k in rows],
+                  xrotation=30 if len(points) > 3 else 0)
     n = counts(grid)
-    ax.set_title("Where each WinTA-GIL variant is better, equal or worse (%s)" % ", ".join(
+    ax.set_title("Where each WinTA-GIL variant is better, equal or worse, per sweep point (%s)" % ", ".join(
         "%s %d" % (v, n[v]) for v in VERDICTS if v in n), fontsize=9)
     save(fig, figdir, "paired_verdicts", made)
-    out.append(("paired_verdicts", "Every sweep point (rows) against every variant, reference and metric (columns): "
-                "better / worse when the 95 % CI of the mean paired difference excludes 0, identical when the two "
-                "methods gave the same value in every run; cell text: mean difference, * when also p < 0.05."))
+    out.append(("paired_verdicts", "Every variant, reference and metric (rows) at every sweep point (columns): "
+                "better / worse when the 95 %% CI of the mean paired difference excludes 0, identical when the two "
+                "methods gave the same value in every run; cell text: mean difference, * when also p < 0.05.%s" % (
+                    " Caution: with %d runs a point the bootstrap CI of the mean is too narrow; read the colours as "
+                    "a smoke test." % n_min if 0 < n_min < 10 else "")))
     return out

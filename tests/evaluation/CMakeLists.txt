@@ -12,3 +12,9 @@ winta_add_gtest(NAME winta_eval_batch_test LABEL unit
 winta_add_gtest(NAME winta_eval_report_test LABEL unit
   SOURCES report_test.cpp
   LIBS winta_evaluation)
+# winta report read as a reader would: labels, paired identical-run counts, WinTA-GIL decisions
+# against runs.jsonl, and report.html rendered by headless Chromium (skipped, exit 77, without it).
+add_test(NAME eval_report_html
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.py $<TARGET_FILE:winta>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(eval_report_html PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)

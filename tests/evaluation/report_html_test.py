@@ -23,8 +23,9 @@ import sys
 import tempfile
 
 WINTA = os.path.abspath(sys.argv[1])
-SCEN = "tests/evaluation/data/report_batch.json"
+SCEN = "scenarios/default.json"  # ~2 s a run; its WinTA-GIL evaluates windows, injects and refuses
 RUNS = 4
+SERIES = 3  # fewer than RUNS: the caption must say so and how to save all
 failures = []
 
 
@@ -65,7 +66,8 @@ def render(chromium, html_path, out_png, extra_js=None, size=(1200, 2400)):
 tmp = tempfile.mkdtemp(prefix="winta_report_html_")
 try:
     out = tmp + "/batch"
-    run([WINTA, "mc", SCEN, "--runs", str(RUNS), "--threads", "2", "--quiet", "--out", out])
+    run([WINTA, "mc", SCEN, "--runs", str(RUNS), "--threads", "2", "--quiet", "--set",
+         "monte_carlo.series_runs=%d" % SERIES, "--out", out])
     run([WINTA, "report", out])
     md = open(out + "/report.md").read() if os.path.exists(out + "/report.md") else ""
     runs = [json.loads(l) for l in open(out + "/runs.jsonl") if l.strip()]
@@ -97,9 +99,6 @@ try:
         check(n == len(vals) and k == sum(a == b for a, b in vals), "paired row %s: runs.jsonl gives %d of %d" %
               (l, sum(a == b for a, b in vals), len(vals)))
         check((c[4] == "--") == (k == n), "paired row %s: a p-value must be left out exactly when k == n" % l)
-    check(any("no_quality_filter" == labels.get(l.strip("|").split("|")[0].strip()) and
-              "identical in %d of %d runs" % (RUNS, RUNS) in l and "heading_rmse_deg" in l for l in rows),
-          "expected the no-quality-filter ablation identical to WinTA-GIL in every run (all GNSS epochs fixed)")
 
     # 3. decisions: the timeline's counts (events.jsonl) == the run's counters (runs.jsonl)
     cap = re.search(r"WinTA-GIL in run (\d+) .*?: (\d+) windows evaluated, (\d+) injected, (\d+) refused", md)
@@ -116,10 +115,10 @@ try:
     check("| WinTA-GIL | %d |" % RUNS in md, "report.md: decisions table has no WinTA-GIL row over %d runs" % RUNS)
 
     # 4. series caption
-    series_n = len(os.listdir(out + "/series"))
-    check(("%d of the batch's %d runs have saved time series" % (series_n, RUNS) in md and
-           "monte_carlo.series_runs=%d" % RUNS in md) if series_n < RUNS else
-          "All %d runs of the batch have saved time series" % RUNS in md, "heading figure caption: series count")
+    check(len(os.listdir(out + "/series")) == SERIES, "series/: expected %d runs" % SERIES)
+    check("%d of the batch's %d runs have saved time series" % (SERIES, RUNS) in md and
+          "--set monte_carlo.series_runs=%d" % RUNS in md, "heading figure caption: series count")
+    check("median over %d runs" % SERIES in md, "heading figure caption: not 'median over %d runs'" % SERIES)
 
     # 5. report.html
     page = out + "/report.html"

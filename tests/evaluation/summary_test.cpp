@@ -106,8 +106,9 @@ TEST(MethodLabels, NineMethodsWithHonestNames) {
     for (const auto& l : labels) {
       EXPECT_NE(l.label, peer) << l.id;
       const auto at = l.label.find(peer);
-      if (at != std::string::npos)  // only as a reference inside parentheses
+      if (at != std::string::npos) {  // only as a reference inside parentheses
         EXPECT_TRUE(l.label.find('(') < at && l.label.find(')') > at) << l.label;
+      }
     }
   }
   int ablations = 0;
