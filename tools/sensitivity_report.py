@@ -330,7 +330,7 @@ def fig_1d(f, k):
             sig.append(r["significant"])
         if not xs:
             continue
-        eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label="%s - %s" % (a, b), mfc="none")
+        eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label=report_paired.pair_label(a, b), mfc="none")
         color = eb[0].get_color()
         sx = [x for x, s in zip(xs, sig) if s]
         sy = [y for y, s in zip(ys, sig) if s]
@@ -361,8 +361,8 @@ def fig_2d(f, k):
                                    "mean paired difference [deg]")
         ax.set_xlabel(pa)
         ax.set_ylabel(pb)
-        ax.set_title("%s - %s, %s\n(mean [95 %% CI], p; *: CI excludes 0 and Wilcoxon p < 0.05; blue: A better)" %
-                     (a, b, k), fontsize=8)
+        ax.set_title("%s, %s\n(mean [95 %% CI], p; *: CI excludes 0 and Wilcoxon p < 0.05; blue: A better)" %
+                     (report_paired.pair_label(a, b), k), fontsize=8)
         save(fig, os.path.join(f.dir, "heatmap_%s_%s_vs_%s" % (k, a, b)))
 
 
@@ -403,7 +403,7 @@ def fig_summary(factors, out_dir):
             if r:
                 cells[(i, j)] = r
     fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 6.0, 0.28 * len(rows) + 1.8))
-    report_paired.draw_verdicts(ax, cells, ["%s\n%s" % (a, k.replace("_heading_rmse_deg", "").replace(
+    report_paired.draw_verdicts(ax, cells, ["%s\n%s" % (report_paired.name(a), k.replace("_heading_rmse_deg", "").replace(
         "heading_rmse_deg", "whole run")) for a, k in cols], ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows])
     n = report_paired.counts(cells)
     ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run (%s)" % ", ".join(

@@ -12,6 +12,8 @@ PACKAGES=(
   libeigen3-dev libceres-dev libmujoco-dev libqhull-dev libembree-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libcli11-dev libpcg-cpp-dev
   python3 python3-matplotlib python3-numpy
+  # headless Chromium renders report.html in the eval_report_html test (winta report's HTML page)
+  chromium
   # reliability (issue 9): clang + libFuzzer runtime for tools/fuzz.sh (the `fuzz` preset), clang's
   # OpenMP (libomp-dev: the project's find_package(OpenMP) fails under clang without it), and
   # llvm-symbolizer for readable sanitizer stack traces (the `asan` preset builds with gcc)

@@ -18,3 +18,9 @@ add_test(NAME eval_report_html
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_html_test.py $<TARGET_FILE:winta>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(eval_report_html PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The report's Python parts (verdicts, WinTA-GIL decisions from events, page writers, labels)
+# against hand-made inputs.
+add_test(NAME eval_report_python
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_python_test.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(eval_report_python PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,5 +1,6 @@
 // End-to-end of the evaluation part: synthetic runs -> metrics -> runs.jsonl -> summary.json,
-// summary.md/.tex, series files, sweep.json -> report.py (headless matplotlib) -> report.md.
+// summary.md/.tex, series files, sweep.json -> report.py (headless matplotlib) -> report.md and
+// the self-contained report.html.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,6 +141,23 @@ TEST(Report, EndToEndFromMetricsToFigures) {
     EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(f) + ".png"))) << f;
     EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(f) + ".svg"))) << f;
   }
+  // winta's own names on the page, the published programs only as references
+  std::ifstream md_in(dir / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| LIO only (paper: Fast-LIO) |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| Fast-LIO |"), std::string::npos) << md;
+  EXPECT_NE(md.find("3 of the batch's 12 runs have saved time series"), std::string::npos) << md;
+  // report.html: every figure embedded, nothing fetched
+  std::ifstream html_in(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  std::size_t embedded = 0, pngs = 0;
+  for (std::size_t at = html.find("src=\"data:image/png;base64,"); at != std::string::npos;
+       at = html.find("src=\"data:image/png;base64,", at + 1))
+    ++embedded;
+  for (const auto& e : fs::directory_iterator(dir / "figures")) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(embedded, pngs);
+  EXPECT_GT(pngs, 5u);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   std::ifstream log(dir / "report.log");
   const std::string log_text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_EQ(log_text.find("failed"), std::string::npos) << log_text;

@@ -10,7 +10,8 @@ Usage: sweep_report_test.py WINTA_BINARY   (cwd = source dir)
      ({"uniform": [v, v]} consumes the same random number), and the output says so; a string
      sweep (imu.preset) with a bad value exits 2 naming the key;
   3. Slurm array shards (SLURM_ARRAY_TASK_ID set by hand) + merge == one single-machine batch;
-  4. `winta report` writes report.md and PNG + SVG figures for an mc dir (series) and a sweep dir;
+  4. `winta report` writes report.md, report.html and PNG + SVG figures for an mc dir (series) and a
+     sweep dir (with the paired-difference heat maps and the verdict summary);
   5. tools/sensitivity_report.py on a sweep dir: its paired differences equal sweep.json's.
 """
 import json
@@ -122,6 +123,14 @@ try:
     figs = os.listdir(sw + "/figures") if os.path.isdir(sw + "/figures") else []
     check(any(f.startswith("sweep_") and f.endswith(".png") for f in figs) and
           any(f.startswith("sweep_") and f.endswith(".svg") for f in figs), "report (sweep): no sweep figures: %s" % figs)
+    # paired differences of the WinTA-GIL variant per point, and the one-figure verdict summary
+    for f in ("paired_heatmap_heading_rmse_deg.png", "paired_verdicts.png"):
+        check(f in figs, "report (sweep): missing %s: %s" % (f, figs))
+    for d in (mc, sw):
+        page = open(d + "/report.md").read() if os.path.exists(d + "/report.md") else ""
+        check("skipped" not in page, "report %s: a step was skipped:\n%s" % (d, page[page.find("## Notes"):]))
+        check(os.path.exists(d + "/report.html") and os.path.getsize(d + "/report.html") > 10000,
+              "report %s: no report.html" % d)
     run([WINTA, "report", tmp + "/does_not_exist"], expect=2)
 
     # 5. the study report reads sweep dirs; its run-by-run differences equal the C++ ones
