@@ -33,7 +33,7 @@ matplotlib.use("Agg")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_decisions import batch_counts, counts_table, fig_batch_counts, fig_timeline, representative  # noqa: E402
 from report_figures import fig_distributions, fig_error_vs_time, fig_sweep, fig_trajectory, save  # noqa: E402
-from report_io import HEADLINE, load_json, load_runs, load_series, method_order, name, warn  # noqa: E402
+from report_io import HEADLINE, load_json, load_run_dir, load_runs, load_series, method_order, name, warn  # noqa: E402
 from report_page import to_html, to_markdown  # noqa: E402
 from report_paired import sweep_figures  # noqa: E402
 
@@ -156,6 +156,10 @@ def main():
     except Exception as e:  # noqa: BLE001
         notes.append("sweep.json unreadable (%s)" % e)
     n_total = (summary or {}).get("runs", {}).get("total") or (len(runs) if runs else None)
+    if not series and not runs:  # a `winta run` directory: one run, no batch
+        one = step("run directory", lambda: load_run_dir(d)) or ([], [])
+        series.extend(one[0])
+        runs.extend(one[1])
 
     def fig(label, fn):
         n = len(made)
@@ -168,12 +172,12 @@ def main():
         fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", n_total))
         rep = representative(series, runs)
         if rep is not None:
-            fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save))
+            fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save, chosen=len(series) > 1))
         fig("trajectory", lambda: fig_trajectory(series[0], figdir, made))
     counts = batch_counts(runs) if runs else {}
-    if counts:
+    if counts and len(runs) > 1:
         fig("WinTA-GIL counts", lambda: fig_batch_counts(counts, figdir, made, save))
-    if runs:
+    if len(runs) > 1:
         step("distributions", lambda: fig_distributions(runs, figdir, made))
     if sweep:
         step("sweep", lambda: fig_sweep(sweep, figdir, made))
@@ -187,8 +191,10 @@ def main():
                                                                   r.get("failed", "?"))))
         blocks += step("summary table", lambda: summary_table(summary)) or []
         blocks += step("paired table", lambda: paired_table(summary, runs)) or []
-    elif runs:
+    elif n_total:
         blocks.append(("p", "%d runs in runs.jsonl (no summary.json)." % len(runs)))
+    elif runs:
+        blocks.append(("p", "One `winta run` (metrics.json, events.jsonl and the trajectories of this directory)."))
     if counts:
         header, rows = counts_table(counts)
         blocks += [("h2", "WinTA-GIL decisions per run (mean over runs)"), ("table", header, rows)]

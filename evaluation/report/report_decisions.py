@@ -71,7 +71,7 @@ def representative(series, runs, method="winta_gil"):
     return scored[len(scored) // 2][1]
 
 
-def fig_timeline(s, figdir, made, save, method="winta_gil"):
+def fig_timeline(s, figdir, made, save, method="winta_gil", chosen=True):
     d = decisions_of(s.events, method)
     if not d["windows"]:
         return None
@@ -115,10 +115,11 @@ def fig_timeline(s, figdir, made, save, method="winta_gil"):
             ax.axvspan(a - on, (b if math.isfinite(b) else s.truth[-1, 0]) - on, color="0.88", zorder=0, lw=0)
     ax_e.set_title("%s decisions in run %s (grey: GNSS outage)" % (name(method), os.path.basename(s.dir)), fontsize=10)
     save(fig, figdir, "winta_decisions_timeline", made)
-    return ("%s in run %s (the run with the median %s heading RMSE among the runs with saved series): "
+    why = " (the run with the median %s heading RMSE among the runs with saved series)" % name(method) if chosen else ""
+    return ("%s in run %s%s: "
             "%d windows evaluated, %d injected, %d refused (%s). Top: |heading error| of %s and %s; middle: the "
             "sigma of each injection and the filter's yaw sigma before it; bottom: every decision in time." % (
-                name(method), os.path.basename(s.dir), name(method), len(d["windows"]), len(inj),
+                name(method), os.path.basename(s.dir), why, len(d["windows"]), len(inj),
                 sum(len(v) for v in d["refusals"].values()),
                 ", ".join("%s %d" % (r, len(d["refusals"][r])) for r in reasons) or "none", name("baseline"),
                 name(method)))

@@ -56,6 +56,8 @@ def band(c):
 
 def series_caption(n_series, n_total):
     """How many runs the time-series figures show, and how to get all of them."""
+    if not n_total:
+        return ""
     if n_total and n_total > n_series:
         return ("%d of the batch's %d runs have saved time series (the first monte_carlo.series_runs runs); "
                 "rerun with --set monte_carlo.series_runs=%d to save and plot all of them." % (n_series, n_total, n_total))
@@ -105,7 +107,8 @@ def fig_error_vs_time(series, figdir, made, kind, n_total=None):
     ax.legend(fontsize=7, ncol=3, loc="lower center", bbox_to_anchor=(0.5, 1.01), frameon=False)
     plt.setp(ax.get_xticklabels(), visible=False)
     runs_txt = "%d runs" % len(series) if len(series) > 1 else "run %s" % os.path.basename(series[0].dir)
-    fig.suptitle("%s, median over %s (log axis; ablations dashed)" % (what, runs_txt), fontsize=10, y=0.995)
+    over = "median over %s" % runs_txt if len(series) > 1 else runs_txt
+    fig.suptitle("%s, %s (log axis; ablations dashed)" % (what, over), fontsize=10, y=0.995)
     outage_rug(rug, series, t_hi)
     rug.set_xlabel("time since motion onset [s]")
     for k, m in enumerate(main if multi else []):
@@ -122,10 +125,10 @@ def fig_error_vs_time(series, figdir, made, kind, n_total=None):
         if k % ncol:
             plt.setp(sub.get_yticklabels(), visible=False)
     save(fig, figdir, kind + "_error_vs_time", made)
-    bands = (" Small panels: each main method's median and 5-95 %% band over the runs, the other medians in "
+    bands = (" Small panels: each main method's median and 5-95 % band over the runs, the other medians in "
              "grey." if multi else "")
-    return ("%s of every method, median over %s, on a log axis; the rug marks each plotted run's GNSS outages.%s "
-            "%s" % (what[0].upper() + what[1:], runs_txt, bands, series_caption(len(series), n_total)))
+    return ("%s of every method, %s, on a log axis; the rug marks each plotted run's GNSS outages.%s %s" % (
+        what[0].upper() + what[1:], over, bands, series_caption(len(series), n_total))).strip()
 
 
 def fig_trajectory(s, figdir, made):

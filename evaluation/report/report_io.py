@@ -130,14 +130,19 @@ def outages_from_gnss(gnss, rate_hz=1.0, gap_factor=1.5):
     return out
 
 
+# .tum files that are not a method's estimate in n: the truth, and the LIO in its own level frame
+# (a `winta run` directory's lio.tum)
+NOT_METHODS = {"truth", "lio"}
+
+
 class Series:
-    def __init__(self, run_dir):
+    def __init__(self, run_dir, meta=None):
         self.dir = run_dir
-        self.meta = load_json(os.path.join(run_dir, "meta.json")) or {}
+        self.meta = meta if meta is not None else (load_json(os.path.join(run_dir, "meta.json")) or {})
         self.truth = load_tum(os.path.join(run_dir, "truth.tum"))
         self.methods = {}
         for fn in sorted(os.listdir(run_dir)):
-            if fn.endswith(".tum") and fn != "truth.tum":
+            if fn.endswith(".tum") and fn[:-4] not in NOT_METHODS:
                 try:
                     self.methods[fn[:-4]] = load_tum(os.path.join(run_dir, fn))
                 except (OSError, ValueError) as e:
@@ -186,3 +191,16 @@ def load_series(d, max_runs):
     return out
 
 
+
+
+def load_run_dir(d):
+    """A `winta run` directory (truth.tum, <method>.tum, events.jsonl, metrics.json beside each other)
+    as one series run and its run record; ([], []) for any other directory."""
+    if not os.path.exists(os.path.join(d, "truth.tum")):
+        return [], []
+    m = load_json(os.path.join(d, "metrics.json")) or {}
+    run = m.get("run", {})
+    meta = {k: run[k] for k in ("gnss_outages_s", "motion_onset_s") if k in run}
+    name_ = os.path.basename(os.path.abspath(d))
+    records = [{"run": name_, "methods": m["methods"]}] if isinstance(m.get("methods"), dict) else []
+    return [Series(d, meta=meta)], records

@@ -113,12 +113,28 @@ try:
         check(os.path.getsize(out + "/figures/%s.png" % f) > 5000 if os.path.exists(out + "/figures/%s.png" % f)
               else False, "missing figure " + f)
     check("| WinTA-GIL | %d |" % RUNS in md, "report.md: decisions table has no WinTA-GIL row over %d runs" % RUNS)
+    check("skipped" not in md, "report.md: a step was skipped:\n" + md[md.find("## Notes"):])
 
     # 4. series caption
     check(len(os.listdir(out + "/series")) == SERIES, "series/: expected %d runs" % SERIES)
     check("%d of the batch's %d runs have saved time series" % (SERIES, RUNS) in md and
           "--set monte_carlo.series_runs=%d" % RUNS in md, "heading figure caption: series count")
     check("median over %d runs" % SERIES in md, "heading figure caption: not 'median over %d runs'" % SERIES)
+
+    # 4b. a `winta run` directory: one run's figures, its decisions against its metrics.json
+    one = tmp + "/one_run"
+    run([WINTA, "run", SCEN, "--seed", "5", "--out", one])
+    run([WINTA, "report", one])
+    one_md = open(one + "/report.md").read() if os.path.exists(one + "/report.md") else ""
+    cap1 = re.search(r"WinTA-GIL in run one_run: (\d+) windows evaluated, (\d+) injected, (\d+) refused", one_md)
+    check(cap1 is not None, "report of a run dir: no timeline caption:\n" + one_md[:800])
+    if cap1:
+        r = json.load(open(one + "/metrics.json"))["methods"]["winta_gil"]
+        check(tuple(int(cap1.group(i)) for i in (1, 2, 3)) ==
+              (int(r["winta_windows"]), int(r["winta_injections"]), int(r["winta_rejections"])),
+              "run dir timeline counts %s != metrics.json" % (cap1.groups(),))
+    check(os.path.exists(one + "/figures/heading_error_vs_time.png") and "skipped" not in one_md,
+          "report of a run dir: missing heading figure or a skipped step")
 
     # 5. report.html
     page = out + "/report.html"

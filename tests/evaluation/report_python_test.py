@@ -108,6 +108,18 @@ with tempfile.TemporaryDirectory() as d:
     check("http" not in re.sub(r"data:image/png;base64,[A-Za-z0-9+/=]*", "", html), "html refers to a network address")
     check('<table class="sortable">' in html and "cellIndex" in html, "sortable table and its script")
 
+# ---- report_io: a `winta run` directory is one series run; its lio.tum (LIO in its own frame) is no method
+with tempfile.TemporaryDirectory() as d:
+    line = "%g 0 0 0 0 0 0 1\n"
+    for f in ("truth", "winta_gil", "lio"):
+        open(os.path.join(d, f + ".tum"), "w").write("".join(line % t for t in range(5)))
+    json.dump({"run": {"gnss_outages_s": [[1.0, None]], "motion_onset_s": 2.0},
+               "methods": {"winta_gil": {"winta_windows": 1}}}, open(os.path.join(d, "metrics.json"), "w"))
+    series, records = report_io.load_run_dir(d)
+    eq(sorted(series[0].methods), ["winta_gil"], "run dir methods")
+    eq((series[0].onset, series[0].outages), (2.0, [(1.0, math.inf)]), "run dir onset and outages from metrics.json")
+    eq(records, [{"run": os.path.basename(d), "methods": {"winta_gil": {"winta_windows": 1}}}], "run dir record")
+
 # ---- report_io: labels and roles come from evaluation/method_labels.json
 labels = json.load(open("evaluation/method_labels.json"))["methods"]
 eq(len(labels), 9, "nine methods")

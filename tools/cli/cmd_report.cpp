@@ -1,5 +1,6 @@
-// winta report DIR [--python PATH] [--max-series-runs N]: figures (PNG + SVG) and DIR/report.md
-// for a `winta run`, `winta mc`, `winta merge` or `winta sweep` directory, made by
+// winta report DIR [--python PATH] [--max-series-runs N]: figures (PNG + SVG), DIR/report.md and
+// the self-contained DIR/report.html for a `winta run`, `winta mc`, `winta merge` or `winta sweep`
+// directory, made by
 // evaluation/report/report.py with Debian's python3-matplotlib. The interpreter is
 // /usr/bin/python3 by default because the python3 first on PATH may be another one without
 // matplotlib.
@@ -71,7 +72,8 @@ void add_report_command(CLI::App& app, Action& action) {
     int max_series_runs = -1;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("report", "Figures (PNG + SVG) and report.md for a run, mc, merge or sweep directory");
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Figures (PNG + SVG), report.md and a self-contained report.html for a run, mc, merge or sweep directory");
   cmd->add_option("dir", a->dir, "Results directory")->required();
   cmd->add_option("--python", a->python, "Python interpreter with matplotlib (default /usr/bin/python3)");
   cmd->add_option("--max-series-runs", a->max_series_runs, "Runs whose time series are plotted (default: script's)");
@@ -99,7 +101,7 @@ void add_report_command(CLI::App& app, Action& action) {
       }
       const int rc = run_process(args, /*silence=*/false);
       if (rc != 0) throw std::runtime_error("report: " + script + " exited with status " + std::to_string(rc));
-      std::cout << "report: " << a->dir << "/report.md\n";
+      std::cout << "report: " << a->dir << "/report.md, " << a->dir << "/report.html\n";
       return 0;
     };
   });
