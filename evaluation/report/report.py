@@ -122,93 +122,106 @@ def paired_table(summary, runs):
                   "every run no test is made (--). Win rate: fraction of runs with a strictly lower WinTA-GIL value.")]
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("dir")
-    ap.add_argument("--max-series-runs", type=int, default=200)
-    args = ap.parse_args()
-    d = args.dir
-    if not os.path.isdir(d):
-        warn("%s is not a directory" % d)
-        return 2
-    figdir = os.path.join(d, "figures")
-    os.makedirs(figdir, exist_ok=True)
-    made, notes, captions = [], [], {}
+class Report:
+    """One results directory: its inputs, the figures made so far, their captions and the notes of
+    the steps that failed (a broken input drops its part, never the page)."""
 
-    def step(label, fn):
+    def __init__(self, d, max_series_runs):
+        self.dir, self.figdir = d, os.path.join(d, "figures")
+        os.makedirs(self.figdir, exist_ok=True)
+        self.made, self.notes, self.captions = [], [], {}
+        self.summary, self.runs, self.series, self.sweep = None, [], [], None
+        self.summary = self.read_json("summary.json")
+        self.step("runs.jsonl", lambda: self.runs.extend(load_runs(os.path.join(d, "runs.jsonl"))))
+        self.step("series", lambda: self.series.extend(load_series(d, max_series_runs)))
+        self.sweep = self.read_json("sweep.json")
+        self.n_total = (self.summary or {}).get("runs", {}).get("total") or (len(self.runs) if self.runs else None)
+        if not self.series and not self.runs:  # a `winta run` directory: one run, no batch
+            one = self.step("run directory", lambda: load_run_dir(d)) or ([], [])
+            self.series.extend(one[0])
+            self.runs.extend(one[1])
+        self.counts = batch_counts(self.runs) if self.runs else {}
+
+    def read_json(self, fn):
+        try:
+            return load_json(os.path.join(self.dir, fn))
+        except Exception as e:  # noqa: BLE001
+            self.notes.append("%s unreadable (%s)" % (fn, e))
+            return None
+
+    def step(self, label, fn):
         try:
             return fn()
         except Exception as e:  # noqa: BLE001 - one broken input must not stop the page
             warn("%s failed: %s" % (label, e))
             traceback.print_exc(file=sys.stderr)
-            notes.append("%s: skipped (%s)" % (label, e))
+            self.notes.append("%s: skipped (%s)" % (label, e))
             return None
 
-    summary, runs, series, sweep = None, [], [], None
-    try:
-        summary = load_json(os.path.join(d, "summary.json"))
-    except Exception as e:  # noqa: BLE001
-        notes.append("summary.json unreadable (%s)" % e)
-    step("runs.jsonl", lambda: runs.extend(load_runs(os.path.join(d, "runs.jsonl"))))
-    step("series", lambda: series.extend(load_series(d, args.max_series_runs)))
-    try:
-        sweep = load_json(os.path.join(d, "sweep.json"))
-    except Exception as e:  # noqa: BLE001
-        notes.append("sweep.json unreadable (%s)" % e)
-    n_total = (summary or {}).get("runs", {}).get("total") or (len(runs) if runs else None)
-    if not series and not runs:  # a `winta run` directory: one run, no batch
-        one = step("run directory", lambda: load_run_dir(d)) or ([], [])
-        series.extend(one[0])
-        runs.extend(one[1])
+    def fig(self, label, fn):
+        n = len(self.made)
+        cap = self.step(label, fn)
+        if len(self.made) > n and cap:
+            self.captions[self.made[-1]] = cap
 
-    def fig(label, fn):
-        n = len(made)
-        cap = step(label, fn)
-        if len(made) > n and cap:
-            captions[made[-1]] = cap
+    def figures(self):
+        series, runs, figdir, made = self.series, self.runs, self.figdir, self.made
+        if series:
+            self.fig("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading", self.n_total))
+            self.fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", self.n_total))
+            rep = representative(series, runs)
+            if rep is not None:
+                self.fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save, chosen=len(series) > 1))
+            self.fig("trajectory", lambda: fig_trajectory(series[0], figdir, made))
+        if self.counts and len(runs) > 1:
+            self.fig("WinTA-GIL counts", lambda: fig_batch_counts(self.counts, figdir, made, save))
+        if len(runs) > 1:
+            self.step("distributions", lambda: fig_distributions(runs, figdir, made))
+        if self.sweep:
+            self.step("sweep", lambda: fig_sweep(self.sweep, figdir, made))
+            for stem, cap in self.step("sweep paired", lambda: sweep_figures(self.sweep, figdir, made, save)) or []:
+                self.captions[stem] = cap
 
-    if series:
-        fig("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading", n_total))
-        fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", n_total))
-        rep = representative(series, runs)
-        if rep is not None:
-            fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save, chosen=len(series) > 1))
-        fig("trajectory", lambda: fig_trajectory(series[0], figdir, made))
-    counts = batch_counts(runs) if runs else {}
-    if counts and len(runs) > 1:
-        fig("WinTA-GIL counts", lambda: fig_batch_counts(counts, figdir, made, save))
-    if len(runs) > 1:
-        step("distributions", lambda: fig_distributions(runs, figdir, made))
-    if sweep:
-        step("sweep", lambda: fig_sweep(sweep, figdir, made))
-        for stem, cap in step("sweep paired", lambda: sweep_figures(sweep, figdir, made, save)) or []:
-            captions[stem] = cap
+    def blocks(self):
+        out = [("h1", "winta report: %s" % os.path.basename(os.path.abspath(self.dir)))]
+        if self.summary:
+            r = self.summary.get("runs", {})
+            out.append(("p", "Runs: %s total, %s ok, %s failed." % (r.get("total", "?"), r.get("ok", "?"),
+                                                                   r.get("failed", "?"))))
+            out += self.step("summary table", lambda: summary_table(self.summary)) or []
+            out += self.step("paired table", lambda: paired_table(self.summary, self.runs)) or []
+        elif self.n_total:
+            out.append(("p", "%d runs in runs.jsonl (no summary.json)." % len(self.runs)))
+        elif self.runs:
+            out.append(("p", "One `winta run` (metrics.json, events.jsonl and the trajectories of this directory)."))
+        if self.counts:
+            header, rows = counts_table(self.counts)
+            out += [("h2", "WinTA-GIL decisions per run (mean over runs)"), ("table", header, rows)]
+        for stem in self.made:
+            out += [("h2", title_of(stem)), ("fig", stem, self.captions.get(stem, ""))]
+        if not self.made:
+            out.append(("p", "No figures: no series/, runs.jsonl or sweep.json found."))
+        if self.notes:
+            out += [("h2", "Notes"), ("table", ["note"], [[n] for n in self.notes])]
+        return out
 
-    blocks = [("h1", "winta report: %s" % os.path.basename(os.path.abspath(d)))]
-    if summary:
-        r = summary.get("runs", {})
-        blocks.append(("p", "Runs: %s total, %s ok, %s failed." % (r.get("total", "?"), r.get("ok", "?"),
-                                                                  r.get("failed", "?"))))
-        blocks += step("summary table", lambda: summary_table(summary)) or []
-        blocks += step("paired table", lambda: paired_table(summary, runs)) or []
-    elif n_total:
-        blocks.append(("p", "%d runs in runs.jsonl (no summary.json)." % len(runs)))
-    elif runs:
-        blocks.append(("p", "One `winta run` (metrics.json, events.jsonl and the trajectories of this directory)."))
-    if counts:
-        header, rows = counts_table(counts)
-        blocks += [("h2", "WinTA-GIL decisions per run (mean over runs)"), ("table", header, rows)]
-    for stem in made:
-        blocks += [("h2", title_of(stem)), ("fig", stem, captions.get(stem, ""))]
-    if not made:
-        blocks.append(("p", "No figures: no series/, runs.jsonl or sweep.json found."))
-    if notes:
-        blocks += [("h2", "Notes"), ("table", ["note"], [[n] for n in notes])]
-    with open(os.path.join(d, "report.md"), "w") as f:
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir")
+    ap.add_argument("--max-series-runs", type=int, default=200)
+    args = ap.parse_args()
+    if not os.path.isdir(args.dir):
+        warn("%s is not a directory" % args.dir)
+        return 2
+    rep = Report(args.dir, args.max_series_runs)
+    rep.figures()
+    blocks = rep.blocks()
+    with open(os.path.join(args.dir, "report.md"), "w") as f:
         f.write(to_markdown(blocks))
-    with open(os.path.join(d, "report.html"), "w") as f:
-        f.write(to_html(blocks, figdir))
-    print("report.py: wrote %s and report.html with %d figures" % (os.path.join(d, "report.md"), len(made)))
+    with open(os.path.join(args.dir, "report.html"), "w") as f:
+        f.write(to_html(blocks, rep.figdir))
+    print("report.py: wrote %s and report.html with %d figures" % (os.path.join(args.dir, "report.md"), len(rep.made)))
     return 0
 
 

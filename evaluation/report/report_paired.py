@@ -143,62 +143,50 @@ def sweep_cells(sweep):
     return out
 
 
-def sweep_figures(sweep, figdir, made, save):
-    """Heat maps of the paired differences per metric (1 or 2 swept parameters) and one verdict
-    summary; returns [(stem, caption)]."""
-    points = [p for p in sweep.get("points", []) if "params" in p]
-    params = sweep.get("params", [])
-    cells = sweep_cells(sweep)
-    if sweep.get("kind") != "grid" or not points or not cells or len(params) > 2:
-        return []
-    out = []
-    n_min = min((c["n"] for per in cells.values() for c in per.values() if c.get("n")), default=0)
-    pairs = [pr for pr in ((a, b) for a in VARIANTS for b in REFERENCES) if any(pr == c[0] for c in cells)]
-    metrics = [k for k in SWEEP_METRICS if any(k == c[1] for c in cells)]
-    unit = lambda k: "m" if k.endswith("_m") else "deg"  # noqa: E731
-    for k in metrics:
-        if len(params) == 1:
-            lv = _levels(points, params[0])
-            grid = {}
-            for i, pr in enumerate(pairs):
-                for idx, c in cells.get((pr, k), {}).items():
-                    p = next(q for q in points if q["index"] == idx)
-                    grid[(i, lv.index(p["params"][params[0]]))] = c
-            fig, ax = plt.subplots(figsize=(1.3 * len(lv) + 4.5, 0.8 * len(pairs) + 1.8))
-            draw_heatmap(ax, grid, [_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
-                         "A - B [%s]" % unit(k))
-            ax.set_xlabel(params[0])
-            stems = [("paired_heatmap_" + k, ax)]
-        else:
-            pa, pb = params
-            la, lb = _levels(points, pa), _levels(points, pb)
-            vs = [a for a in VARIANTS if any(pr[0] == a for pr in pairs)]
-            rs = [b for b in REFERENCES if any(pr[1] == b for pr in pairs)]
-            fig, axes = plt.subplots(len(vs), len(rs), figsize=(5.6 * len(rs), 0.5 * len(lb) * len(vs) + 2.6 * len(vs)),
-                                     squeeze=False)
-            for (r, a), (c, b) in ((x, y) for x in enumerate(vs) for y in enumerate(rs)):
-                ax, grid = axes[r][c], {}
-                for idx, cell in cells.get(((a, b), k), {}).items():
-                    p = next(q for q in points if q["index"] == idx)
-                    grid[(lb.index(p["params"][pb]), la.index(p["params"][pa]))] = cell
-                if not grid:
-                    ax.set_visible(False)
-                    continue
-                draw_heatmap(ax, grid, [_label(v) for v in la], [_label(v) for v in lb], "A - B [%s]" % unit(k))
-                ax.set_xlabel(pa, fontsize=8)
-                ax.set_ylabel(pb if c == 0 else "", fontsize=8)
-                ax.set_title("A = %s, B = %s" % (name(a), name(b)), fontsize=8)
-            fig.tight_layout(rect=(0, 0, 1, 0.95))
-            stems = [("paired_heatmap_" + k, axes[0][0])]
-        fig.suptitle("%s: paired difference A - B per point (blue: A lower), 95 %% CI, Wilcoxon p; "
-                     "* and bold: CI excludes 0 and p < 0.05" % k, fontsize=8)
-        save(fig, figdir, stems[0][0], made)
-        out.append((stems[0][0], "Paired difference of %s, run by run with common random numbers, per sweep point: "
-                    "mean [95 %% bootstrap CI], two-sided Wilcoxon signed-rank p (sweep.json).%s" % (
-                        k, " With %d runs a point, p cannot go below %.2g: more runs are needed for significance."
-                        % (n_min, 2.0 / 2 ** n_min) if 0 < n_min < 10 else "")))
-    # one figure: every (pair, metric) (rows) x every point (columns), coloured by verdict
-    rows = [(pr, k) for k in metrics for pr in pairs if (pr, k) in cells]
+def _unit(k):
+    return "m" if k.endswith("_m") else "deg"
+
+
+def _heatmap_1d(points, param, pairs, cells, k):
+    lv = _levels(points, param)
+    grid = {}
+    for i, pr in enumerate(pairs):
+        for idx, c in cells.get((pr, k), {}).items():
+            p = next(q for q in points if q["index"] == idx)
+            grid[(i, lv.index(p["params"][param]))] = c
+    fig, ax = plt.subplots(figsize=(1.3 * len(lv) + 4.5, 0.8 * len(pairs) + 1.8))
+    draw_heatmap(ax, grid, [_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
+                 "A - B [%s]" % _unit(k))
+    ax.set_xlabel(param)
+    return fig
+
+
+def _heatmap_2d(points, params, pairs, cells, k):
+    """One panel per (variant, reference): rows = the second parameter's levels, columns = the first's."""
+    pa, pb = params
+    la, lb = _levels(points, pa), _levels(points, pb)
+    vs = [a for a in VARIANTS if any(pr[0] == a for pr in pairs)]
+    rs = [b for b in REFERENCES if any(pr[1] == b for pr in pairs)]
+    fig, axes = plt.subplots(len(vs), len(rs), figsize=(5.6 * len(rs), 0.5 * len(lb) * len(vs) + 2.6 * len(vs)),
+                             squeeze=False)
+    for (r, a), (c, b) in ((x, y) for x in enumerate(vs) for y in enumerate(rs)):
+        ax, grid = axes[r][c], {}
+        for idx, cell in cells.get(((a, b), k), {}).items():
+            p = next(q for q in points if q["index"] == idx)
+            grid[(lb.index(p["params"][pb]), la.index(p["params"][pa]))] = cell
+        if not grid:
+            ax.set_visible(False)
+            continue
+        draw_heatmap(ax, grid, [_label(v) for v in la], [_label(v) for v in lb], "A - B [%s]" % _unit(k))
+        ax.set_xlabel(pa, fontsize=8)
+        ax.set_ylabel(pb if c == 0 else "", fontsize=8)
+        ax.set_title("A = %s, B = %s" % (name(a), name(b)), fontsize=8)
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    return fig
+
+
+def _verdict_figure(points, params, rows, cells):
+    """Every (pair, metric) (rows) x every point (columns), coloured by verdict."""
     labels = [", ".join("%s=%s" % (q.split(".")[-1], _label(p["params"][q])) for q in params if q in p["params"])
               for p in points]
     grid = {}
@@ -214,10 +202,37 @@ def sweep_figures(sweep, figdir, made, save):
     n = counts(grid)
     ax.set_title("Where each WinTA-GIL variant is better, equal or worse, per sweep point (%s)" % ", ".join(
         "%s %d" % (v, n[v]) for v in VERDICTS if v in n), fontsize=9)
-    save(fig, figdir, "paired_verdicts", made)
+    return fig
+
+
+def sweep_figures(sweep, figdir, made, save):
+    """Heat maps of the paired differences per metric (1 or 2 swept parameters) and one verdict
+    summary; returns [(stem, caption)]."""
+    points = [p for p in sweep.get("points", []) if "params" in p]
+    params = sweep.get("params", [])
+    cells = sweep_cells(sweep)
+    if sweep.get("kind") != "grid" or not points or not cells or len(params) > 2:
+        return []
+    out = []
+    n_min = min((c["n"] for per in cells.values() for c in per.values() if c.get("n")), default=0)
+    few = 0 < n_min < 10
+    pairs = [pr for pr in ((a, b) for a in VARIANTS for b in REFERENCES) if any(pr == c[0] for c in cells)]
+    metrics = [k for k in SWEEP_METRICS if any(k == c[1] for c in cells)]
+    for k in metrics:
+        fig = _heatmap_1d(points, params[0], pairs, cells, k) if len(params) == 1 else \
+            _heatmap_2d(points, params, pairs, cells, k)
+        fig.suptitle("%s: paired difference A - B per point (blue: A lower), 95 %% CI, Wilcoxon p; "
+                     "* and bold: CI excludes 0 and p < 0.05" % k, fontsize=8)
+        save(fig, figdir, "paired_heatmap_" + k, made)
+        out.append(("paired_heatmap_" + k, "Paired difference of %s, run by run with common random numbers, per "
+                    "sweep point: mean [95 %% bootstrap CI], two-sided Wilcoxon signed-rank p (sweep.json).%s" % (
+                        k, " With %d runs a point, p cannot go below %.2g: more runs are needed for significance."
+                        % (n_min, 2.0 / 2 ** n_min) if few else "")))
+    rows = [(pr, k) for k in metrics for pr in pairs if (pr, k) in cells]
+    save(_verdict_figure(points, params, rows, cells), figdir, "paired_verdicts", made)
     out.append(("paired_verdicts", "Every variant, reference and metric (rows) at every sweep point (columns): "
                 "better / worse when the 95 %% CI of the mean paired difference excludes 0, identical when the two "
                 "methods gave the same value in every run; cell text: mean difference, * when also p < 0.05.%s" % (
                     " Caution: with %d runs a point the bootstrap CI of the mean is too narrow; read the colours as "
-                    "a smoke test." % n_min if 0 < n_min < 10 else "")))
+                    "a smoke test." % n_min if few else "")))
     return out
