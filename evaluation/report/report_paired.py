@@ -61,15 +61,16 @@ def cell_text(c):
                                                 c["p"] if finite(c.get("p")) else math.nan)
 
 
-def draw_heatmap(ax, cells, xlabels, ylabels, label):
-    """cells: {(row, col): cell}; colour = mean difference (blue: A better), text = mean [CI], p."""
+def draw_heatmap(ax, cells, xlabels, ylabels, label, origin="lower"):
+    """cells: {(row, col): cell}; colour = mean difference (blue: A better), text = mean [CI], p.
+    origin "lower": row 0 at the bottom (a numeric parameter growing upwards), "upper": at the top."""
     z = np.full((len(ylabels), len(xlabels)), np.nan)
     for (i, j), c in cells.items():
         if finite(c.get("mean_diff")):
             z[i, j] = c["mean_diff"]
     m = np.nanmax(np.abs(z)) if np.isfinite(z).any() else 1.0
     m = m if m > 0 else 1.0
-    im = ax.imshow(z, origin="lower", aspect="auto", cmap="RdBu_r", vmin=-m, vmax=m)
+    im = ax.imshow(z, origin=origin, aspect="auto", cmap="RdBu_r", vmin=-m, vmax=m)
     for (i, j), c in cells.items():
         if finite(c.get("mean_diff")):
             ax.text(j, i, cell_text(c), ha="center", va="center", fontsize=6.5,
@@ -156,7 +157,7 @@ def _heatmap_1d(points, param, pairs, cells, k):
             grid[(i, lv.index(p["params"][param]))] = c
     fig, ax = plt.subplots(figsize=(1.3 * len(lv) + 4.5, 0.8 * len(pairs) + 1.8))
     draw_heatmap(ax, grid, [_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
-                 "A - B [%s]" % _unit(k))
+                 "A - B [%s]" % _unit(k), origin="upper")
     ax.set_xlabel(param)
     return fig
 
