@@ -210,16 +210,19 @@ std::string sweep_markdown(const nlohmann::json& sweep, const std::string& metho
           const std::string n = name.get<std::string>();
           rows << ' ' << (p["params"].contains(n) ? format_param_cell(p["params"][n], digits) : "--") << " |";
         }
+        // equal in every run: the methods did the same thing there, no test to report
+        const std::size_t n = d.at("n").get<std::size_t>(), same = d.value("identical", std::size_t{0});
+        const bool all_same = n > 0 && same == n;
         rows << ' ' << g(d.at("mean_diff")) << " | [" << g(d.at("ci95")[0]) << ", " << g(d.at("ci95")[1]) << "] | "
-             << g(d.at("median_diff")) << " | " << g(d.at("wilcoxon_p")) << " | " << g(d.at("win_rate")) << " | "
-             << d.at("n").get<std::size_t>() << " |\n";
+             << g(d.at("median_diff")) << " | " << (all_same ? std::string("--") : g(d.at("wilcoxon_p"))) << " | "
+             << g(d.at("win_rate")) << " | " << n << " | " << same << " of " << n << " |\n";
       }
       if (rows.str().empty()) continue;
       out << "### " << metric << ": " << pair << " (paired, run by run)\n\n| # |";
       for (const auto& name : params) out << ' ' << name.get<std::string>() << " |";
-      out << " mean diff | 95 % CI | median diff | Wilcoxon p | win rate | n |\n|---|";
+      out << " mean diff | 95 % CI | median diff | Wilcoxon p | win rate | n | identical runs |\n|---|";
       for (std::size_t i = 0; i < params.size(); ++i) out << "---|";
-      out << "---|---|---|---|---|---|\n" << rows.str() << '\n';
+      out << "---|---|---|---|---|---|---|\n" << rows.str() << '\n';
     }
   }
   if (!sweep.contains("sobol")) return out.str();

@@ -48,6 +48,24 @@ TEST(Sweep, GridTable) {
   EXPECT_NE(sweep_markdown(j).find("heading_rmse_deg: winta_gil_vs_baseline (paired"), std::string::npos);
 }
 
+// A point where the two methods agree in every run: "5 of 5" identical runs and no p-value.
+TEST(Sweep, IdenticalRunsHaveNoPValue) {
+  std::vector<SweepPoint> pts;
+  for (double v : {1.0, 2.0}) pts.push_back({{{"gnss.sigma_m", v}}, batch_at(v, 5)});
+  for (auto& p : pts)
+    for (auto& r : p.runs)
+      r.methods["baseline"]["heading_rmse_deg"] =
+          r.methods["winta_gil"]["heading_rmse_deg"] + (p.params.at("gnss.sigma_m") == 2.0 ? 0.5 : 0.0);
+  SweepOptions o;
+  o.bootstrap.resamples = 50;
+  const nlohmann::json j = make_sweep_json(pts, o);
+  EXPECT_EQ(j["points"][0]["paired"]["winta_gil_vs_baseline"]["heading_rmse_deg"]["identical"], 5);
+  EXPECT_EQ(j["points"][1]["paired"]["winta_gil_vs_baseline"]["heading_rmse_deg"]["identical"], 0);
+  const std::string md = sweep_markdown(j);
+  EXPECT_NE(md.find("| 0 | 1 | 0 | [0, 0] | 0 | -- | 0 | 5 | 5 of 5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | 2 | -0.5 | [-0.5, -0.5] | -0.5 | 0.0625 | 1 | 5 | 0 of 5 |"), std::string::npos) << md;
+}
+
 TEST(Sweep, StringAndBooleanParamsInTables) {
   std::vector<SweepPoint> pts;
   pts.push_back({{{"imu.preset", "hg4930"}, {"estimator.winta_consistent.discount_reused_gnss", true}}, batch_at(1.0, 3)});
