@@ -135,6 +135,9 @@ class Report:
         self.step("runs.jsonl", lambda: self.runs.extend(load_runs(os.path.join(d, "runs.jsonl"))))
         self.step("series", lambda: self.series.extend(load_series(d, max_series_runs)))
         self.sweep = self.read_json("sweep.json")
+        root = os.path.join(d, "series")
+        self.n_saved = sum(os.path.exists(os.path.join(root, r, "truth.tum")) for r in os.listdir(root)) \
+            if os.path.isdir(root) else None
         self.n_total = (self.summary or {}).get("runs", {}).get("total") or (len(self.runs) if self.runs else None)
         if not self.series and not self.runs:  # a `winta run` directory: one run, no batch
             one = self.step("run directory", lambda: load_run_dir(d)) or ([], [])
@@ -167,8 +170,10 @@ class Report:
     def figures(self):
         series, runs, figdir, made = self.series, self.runs, self.figdir, self.made
         if series:
-            self.fig("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading", self.n_total))
-            self.fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", self.n_total))
+            self.fig("heading error vs time", lambda: fig_error_vs_time(series, figdir, made, "heading", self.n_total,
+                                                                        self.n_saved))
+            self.fig("position error vs time", lambda: fig_error_vs_time(series, figdir, made, "position", self.n_total,
+                                                                         self.n_saved))
             rep = representative(series, runs)
             if rep is not None:
                 self.fig("WinTA-GIL timeline", lambda: fig_timeline(rep, figdir, made, save, chosen=len(series) > 1))

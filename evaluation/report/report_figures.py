@@ -54,17 +54,23 @@ def band(c):
         return np.nanmedian(c, axis=0), np.nanpercentile(c, 5, axis=0), np.nanpercentile(c, 95, axis=0)
 
 
-def series_caption(n_series, n_total):
+def series_caption(n_series, n_total, n_saved=None):
     """How many runs the time-series figures show, and how to get all of them."""
     if not n_total:
         return ""
-    if n_total and n_total > n_series:
-        return ("%d of the batch's %d runs have saved time series (the first monte_carlo.series_runs runs); "
-                "rerun with --set monte_carlo.series_runs=%d to save and plot all of them." % (n_series, n_total, n_total))
-    return "All %d runs of the batch have saved time series." % n_series
+    n_saved = n_series if n_saved is None else n_saved
+    text = ""
+    if n_saved > n_series:
+        text = "%d of the %d saved series are plotted (winta report --max-series-runs %d plots all). " % (
+            n_series, n_saved, n_saved)
+    if n_total > n_saved:
+        return text + ("%d of the batch's %d runs have saved time series (the first monte_carlo.series_runs runs); "
+                       "rerun with --set monte_carlo.series_runs=%d to save and plot all of them." % (
+                           n_saved, n_total, n_total))
+    return text + "All %d runs of the batch have saved time series." % n_total
 
 
-def fig_error_vs_time(series, figdir, made, kind, n_total=None):
+def fig_error_vs_time(series, figdir, made, kind, n_total=None, n_saved=None):
     """Top: the median |error| of every method on a log axis (ablations thin and dashed), with the
     outage windows of every plotted run as a rug below it. Bottom: one small panel per main
     method with its 5-95 % band over the runs (the other medians in grey), so that no two bands
@@ -128,7 +134,7 @@ def fig_error_vs_time(series, figdir, made, kind, n_total=None):
     bands = (" Small panels: each main method's median and 5-95 % band over the runs, the other medians in "
              "grey." if multi else "")
     return ("%s of every method, %s, on a log axis; the rug marks each plotted run's GNSS outages.%s %s" % (
-        what[0].upper() + what[1:], over, bands, series_caption(len(series), n_total))).strip()
+        what[0].upper() + what[1:], over, bands, series_caption(len(series), n_total, n_saved))).strip()
 
 
 def fig_trajectory(s, figdir, made):

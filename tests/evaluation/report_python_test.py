@@ -120,6 +120,15 @@ with tempfile.TemporaryDirectory() as d:
     eq((series[0].onset, series[0].outages), (2.0, [(1.0, math.inf)]), "run dir onset and outages from metrics.json")
     eq(records, [{"run": os.path.basename(d), "methods": {"winta_gil": {"winta_windows": 1}}}], "run dir record")
 
+# ---- the series caption: plotted / saved / batch runs, and the option that gets all of them
+from report_figures import series_caption  # noqa: E402
+eq(series_caption(8, 8, 8), "All 8 runs of the batch have saved time series.", "all saved")
+check("8 of the batch's 50 runs" in series_caption(8, 50, 8) and "monte_carlo.series_runs=50" in
+      series_caption(8, 50, 8), "saved < batch: " + series_caption(8, 50, 8))
+check("3 of the 8 saved series are plotted" in series_caption(3, 8, 8) and "--max-series-runs 8" in
+      series_caption(3, 8, 8), "plotted < saved: " + series_caption(3, 8, 8))
+eq(series_caption(1, None), "", "a single run has no batch to speak of")
+
 # ---- report_io: labels and roles come from evaluation/method_labels.json
 labels = json.load(open("evaluation/method_labels.json"))["methods"]
 eq(len(labels), 9, "nine methods")
