@@ -90,7 +90,8 @@ def fig_timeline(s, figdir, made, save, method="winta_gil", chosen=True):
     inj = [(t - on, sg, fs) for t, sg, fs in d["injections"] if isinstance(sg, (int, float))]
     if inj:
         ti = [x[0] for x in inj]
-        ax_s.plot(ti, [x[1] for x in inj], "o", ms=4, color=color(method), label="injected σψ")
+        ax_s.plot(ti, [x[1] for x in inj], "o", ms=4, color=color(method),
+                  label="σψ of the injection (as used in the EKF update)")
         fs = [(x[0], x[2]) for x in inj if isinstance(x[2], (int, float))]
         if fs:
             ax_s.plot([x[0] for x in fs], [x[1] for x in fs], "_", ms=9, mew=1.5, color="k",
