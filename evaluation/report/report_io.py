@@ -6,13 +6,20 @@ import sys
 
 import numpy as np
 
-DISPLAY = {
-    "lio_only": "Fast-LIO", "gnss_ins": "KF-GINS", "baseline": "Baseline", "winta_gil": "WinTA-GIL",
-    "gnss_only": "RTKLIB", "no_imu_comp": "No IMU Comp.", "no_quality_filter": "No GNSS QF",
-    "half_weight": "Half weight", "winta_gil_consistent": "WinTA-GIL (consistent)",
-}
-ORDER = ["winta_gil", "winta_gil_consistent", "baseline", "gnss_ins", "lio_only", "gnss_only", "no_imu_comp", "no_quality_filter",
-         "half_weight"]
+
+def _load_labels():
+    """Display names and roles: evaluation/method_labels.json, the file the C++ tables embed."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "method_labels.json")
+    with open(path) as f:
+        methods = json.load(f)["methods"]
+    return {m["id"]: m["label"] for m in methods}, {m["id"]: m["role"] for m in methods}, [m["id"] for m in methods]
+
+
+DISPLAY, ROLE, ORDER = _load_labels()
+# one colour per method, the same in every figure (tab10 order; ablations in muted tones)
+COLORS = {"winta_gil": "#d62728", "winta_gil_consistent": "#9467bd", "baseline": "#1f77b4", "gnss_ins": "#2ca02c",
+          "lio_only": "#ff7f0e", "gnss_only": "#8c564b", "no_imu_comp": "#7f7f7f", "no_quality_filter": "#bcbd22",
+          "half_weight": "#17becf"}
 STATUS_COLORS = {"fix": "lime", "float": "gold", "dgps": "cyan", "single": "red",
                  "none": "black"}
 HEADLINE = ["heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "recovery_heading_rmse_deg",
@@ -21,6 +28,14 @@ HEADLINE = ["heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "
 
 def name(m):
     return DISPLAY.get(m, m)
+
+
+def color(m):
+    return COLORS.get(m, "#e377c2")
+
+
+def is_ablation(m):
+    return ROLE.get(m) == "ablation"
 
 
 def method_order(methods):
@@ -115,19 +130,26 @@ def outages_from_gnss(gnss, rate_hz=1.0, gap_factor=1.5):
     return out
 
 
+# .tum files that are not a method's estimate in n: the truth, and the LIO in its own level frame
+# (a `winta run` directory's lio.tum)
+NOT_METHODS = {"truth", "lio"}
+
+
 class Series:
-    def __init__(self, run_dir):
+    def __init__(self, run_dir, meta=None):
         self.dir = run_dir
-        self.meta = load_json(os.path.join(run_dir, "meta.json")) or {}
+        self.meta = meta if meta is not None else (load_json(os.path.join(run_dir, "meta.json")) or {})
         self.truth = load_tum(os.path.join(run_dir, "truth.tum"))
         self.methods = {}
         for fn in sorted(os.listdir(run_dir)):
-            if fn.endswith(".tum") and fn != "truth.tum":
+            if fn.endswith(".tum") and fn[:-4] not in NOT_METHODS:
                 try:
                     self.methods[fn[:-4]] = load_tum(os.path.join(run_dir, fn))
                 except (OSError, ValueError) as e:
                     warn("%s: %s" % (fn, e))
         self.gnss = load_gnss(os.path.join(run_dir, "gnss.jsonl"))
+        # events.jsonl (winta mc writes it beside the series; winta run beside its .tum files)
+        self.events = load_gnss(os.path.join(run_dir, "events.jsonl"))
         if "gnss_outages_s" in self.meta:
             self.outages = [(a, math.inf if b is None else b) for a, b in self.meta["gnss_outages_s"]]
         else:
@@ -169,3 +191,16 @@ def load_series(d, max_runs):
     return out
 
 
+
+
+def load_run_dir(d):
+    """A `winta run` directory (truth.tum, <method>.tum, events.jsonl, metrics.json beside each other)
+    as one series run and its run record; ([], []) for any other directory."""
+    if not os.path.exists(os.path.join(d, "truth.tum")):
+        return [], []
+    m = load_json(os.path.join(d, "metrics.json")) or {}
+    run = m.get("run", {})
+    meta = {k: run[k] for k in ("gnss_outages_s", "motion_onset_s") if k in run}
+    name_ = os.path.basename(os.path.abspath(d))
+    records = [{"run": name_, "methods": m["methods"]}] if isinstance(m.get("methods"), dict) else []
+    return [Series(d, meta=meta)], records
