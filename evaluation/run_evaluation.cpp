@@ -2,22 +2,30 @@
 
 #include <stdexcept>
 
-#include "evaluation/metrics.h"
-
 namespace winta::eval {
 
-RunRecord evaluate_run(std::uint64_t run, std::uint64_t seed, const std::vector<Trajectory>& methods,
-                       const TruthTrajectory& truth, const EvaluationContext& ctx) {
+RunRecord run_record(std::uint64_t run, std::uint64_t seed, const std::vector<NamedMethodMetrics>& methods,
+                     const std::optional<std::string>& run_failure) {
   RunRecord r;
   r.run = run;
   r.seed = seed;
-  r.status = "ok";
-  for (const Trajectory& t : methods) {
-    if (t.method.empty()) throw std::runtime_error("evaluate_run: a trajectory has no method name");
-    if (r.methods.count(t.method)) throw std::runtime_error("evaluate_run: duplicate method " + t.method);
-    const MethodMetrics m = evaluate_trajectory(t, truth, ctx);
-    r.methods[t.method] = m.values;
-    if (m.failed) r.reason += (r.reason.empty() ? "" : "; ") + t.method + ": " + m.failure_reason;
+  std::string failed_methods;
+  for (const NamedMethodMetrics& m : methods) {
+    if (m.method.empty()) throw std::runtime_error("run_record: a method has no name");
+    if (r.methods.count(m.method)) throw std::runtime_error("run_record: duplicate method " + m.method);
+    auto values = m.metrics.values;
+    values["failed"] = m.metrics.failed ? 1.0 : 0.0;
+    r.methods[m.method] = std::move(values);
+    if (m.metrics.failed) failed_methods += (failed_methods.empty() ? "" : "; ") + m.method + ": " + m.metrics.failure_reason;
+  }
+  if (run_failure) {
+    r.status = "failed";
+    r.reason = *run_failure;
+  } else if (!failed_methods.empty()) {
+    r.status = "failed";
+    r.reason = "methods failed: " + failed_methods;
+  } else {
+    r.status = "ok";
   }
   return r;
 }

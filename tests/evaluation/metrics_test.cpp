@@ -240,20 +240,55 @@ TEST(Metrics, OptionsValidateNamesBadFields) {
 namespace winta::eval {
 namespace {
 
-TEST(RunEvaluation, OneRecordPerRunWithMethodFailuresInReason) {
+TEST(RunEvaluation, ADivergedMethodMakesTheRunFailedAndKeepsEveryMethodsMetrics) {
+  // What `winta mc` writes (app::to_run_record is run_record over the run's methods).
   const TruthTrajectory truth = make_truth();
-  Trajectory good = make_est(truth, kZeroP, kZeroYaw);
-  good.method = "winta_gil";
-  Trajectory bad = make_est(truth, [](double) { return Eigen::Vector3d(5000.0, 0.0, 0.0); }, kZeroYaw);
-  bad.method = "gnss_ins";
-  const RunRecord r = evaluate_run(4, 99, {good, bad}, truth, {});
-  EXPECT_EQ(r.status, "ok");
+  const MethodMetrics good = evaluate_trajectory(make_est(truth, kZeroP, kZeroYaw), truth, {});
+  const MethodMetrics bad =
+      evaluate_trajectory(make_est(truth, [](double) { return Eigen::Vector3d(5000.0, 0.0, 0.0); }, kZeroYaw), truth, {});
+  ASSERT_FALSE(good.failed);
+  ASSERT_TRUE(bad.failed);
+  const RunRecord r = run_record(4, 99, {{"winta_gil", good}, {"gnss_ins", bad}});
+  EXPECT_EQ(r.run, 4u);
+  EXPECT_EQ(r.seed, 99u);
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_EQ(r.reason.rfind("methods failed: gnss_ins: diverged:", 0), 0u) << r.reason;
   EXPECT_EQ(r.methods.at("winta_gil").at("failed"), 0.0);
   EXPECT_EQ(r.methods.at("gnss_ins").at("failed"), 1.0);
-  EXPECT_EQ(r.reason.rfind("gnss_ins: diverged:", 0), 0u) << r.reason;
-  EXPECT_THROW(evaluate_run(0, 0, {good, good}, truth, {}), std::runtime_error);
-  const RunRecord f = failed_run(5, 1, "mujoco: unstable");
+  EXPECT_EQ(r.methods.at("gnss_ins").at("position_rmse_m"), bad.values.at("position_rmse_m"));
+
+  const RunRecord ok = run_record(1, 2, {{"winta_gil", good}});
+  EXPECT_EQ(ok.status, "ok");
+  EXPECT_EQ(ok.reason, "");
+  EXPECT_THROW(run_record(0, 0, {{"winta_gil", good}, {"winta_gil", good}}), std::runtime_error);
+  EXPECT_THROW(run_record(0, 0, {{"", good}}), std::runtime_error);
+}
+
+TEST(RunEvaluation, AMethodThatThrewIsFailedEvenWithFiniteMetrics) {
+  // The runner marks a method that threw as failed after its (finite) evaluation: the record must
+  // say failed = 1 from MethodMetrics::failed, not the evaluation's own 0.
+  const TruthTrajectory truth = make_truth();
+  MethodMetrics threw = evaluate_trajectory(make_est(truth, kZeroP, kZeroYaw), truth, {});
+  ASSERT_EQ(threw.values.at("failed"), 0.0);
+  threw.failed = true;
+  threw.failure_reason = "ekf: covariance not finite";
+  const RunRecord r = run_record(0, 7, {{"baseline", threw}});
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_EQ(r.reason, "methods failed: baseline: ekf: covariance not finite");
+  EXPECT_EQ(r.methods.at("baseline").at("failed"), 1.0);
+}
+
+TEST(RunEvaluation, ARunFailureKeepsItsReasonAndTheMethodsItProduced) {
+  const TruthTrajectory truth = make_truth();
+  const MethodMetrics bad =
+      evaluate_trajectory(make_est(truth, [](double) { return Eigen::Vector3d(5000.0, 0.0, 0.0); }, kZeroYaw), truth, {});
+  const RunRecord r = run_record(3, 5, {{"gnss_ins", bad}}, std::string("simulation: mujoco unstable"));
+  EXPECT_EQ(r.status, "failed");
+  EXPECT_EQ(r.reason, "simulation: mujoco unstable");
+  EXPECT_EQ(r.methods.at("gnss_ins").at("failed"), 1.0);
+  const RunRecord f = failed_run(5, 1, "scenario draw: bad value");
   EXPECT_EQ(f.status, "failed");
+  EXPECT_EQ(f.reason, "scenario draw: bad value");
   EXPECT_TRUE(f.methods.empty());
 }
 

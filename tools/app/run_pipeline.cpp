@@ -12,6 +12,7 @@
 #include "evaluation/gnss_outages.h"
 #include "evaluation/heading_observations.h"
 #include "evaluation/odometry_drift.h"
+#include "evaluation/run_evaluation.h"
 #include "sim/gnss/gnss_generator.h"
 #include "sim/imu/imu_generator.h"
 #include "sim/lidar/lidar_simulator.h"
@@ -175,25 +176,10 @@ RunResult execute_run(const Scenario& s, const WorldAssets& world, std::uint64_t
 }
 
 eval::RunRecord to_run_record(const RunResult& r, std::uint64_t run_index) {
-  eval::RunRecord rec;
-  rec.run = run_index;
-  rec.seed = r.seed;
-  rec.status = r.failed ? "failed" : "ok";
-  rec.reason = r.failure_reason;
-  std::string failed_methods;
-  for (const auto& m : r.methods) {
-    auto values = m.metrics.values;
-    values["failed"] = m.metrics.failed ? 1.0 : 0.0;
-    rec.methods[m.name] = values;
-    if (m.metrics.failed) failed_methods += (failed_methods.empty() ? "" : "; ") + m.name + ": " + m.metrics.failure_reason;
-  }
-  // A run in which any method failed (NaN, divergence, exception) is "failed"; the metrics of
-  // every method stay in the record and the reason says which method failed and why.
-  if (!r.failed && !failed_methods.empty()) {
-    rec.status = "failed";
-    rec.reason = "methods failed: " + failed_methods;
-  }
-  return rec;
+  std::vector<eval::NamedMethodMetrics> methods;
+  methods.reserve(r.methods.size());
+  for (const auto& m : r.methods) methods.push_back({m.name, m.metrics});
+  return eval::run_record(run_index, r.seed, methods, r.failed ? std::optional<std::string>(r.failure_reason) : std::nullopt);
 }
 
 }  // namespace winta::app

@@ -16,6 +16,7 @@
 #include "app/run_pipeline.h"
 #include "app/scenario_error.h"
 #include "app/world_assets.h"
+#include "evaluation/run_evaluation.h"
 #include "evaluation/run_record.h"
 #include "io/atomic_file.h"
 
@@ -217,7 +218,7 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
       try {
         s = scenario_for_run(doc, base, seed, points[k].fixed);
       } catch (const ScenarioError& e) {
-        return eval::to_json(eval::RunRecord{index, seed, "failed", std::string("scenario draw: ") + e.what(), {}});
+        return eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what()));
       }
       const auto world = worlds.get(s);
       return eval::to_json(to_run_record(execute_run(s, *world, seed), index));

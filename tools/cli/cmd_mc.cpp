@@ -19,6 +19,7 @@
 #include "app/world_assets.h"
 #include "cli/commands.h"
 #include "evaluation/report_series.h"
+#include "evaluation/run_evaluation.h"
 #include "evaluation/run_record.h"
 #include "io/atomic_file.h"
 
@@ -110,7 +111,7 @@ int run_mc(const McArgs& a) {
     try {
       s = app::scenario_for_run(doc, base, seed);
     } catch (const app::ScenarioError& e) {
-      return eval::to_json(eval::RunRecord{index, seed, "failed", std::string("scenario draw: ") + e.what(), {}});
+      return eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what()));
     }
     const auto world = worlds.get(s);
     const app::RunResult r = app::execute_run(s, *world, seed);
