@@ -31,7 +31,7 @@ if [[ "${WINTA_FUZZ_NO_BUILD:-0}" != "1" ]]; then
     cmake --preset fuzz ${WINTA_FUZZ_CMAKE_ARGS:-} >/dev/null
   else
     cmake -S "$ROOT" -B "$BUILD" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWINTA_FUZZ=ON -DWINTA_BUILD_BENCHMARKS=OFF ${WINTA_FUZZ_CMAKE_ARGS:-} >/dev/null
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" -DWINTA_FUZZ=ON -DWINTA_BUILD_BENCHMARKS=OFF ${WINTA_FUZZ_CMAKE_ARGS:-} >/dev/null
   fi
   cmake --build "$BUILD" -j"${WINTA_FUZZ_JOBS:-$(nproc)}" --target "${TARGETS[@]/#/fuzz_}"
 fi

@@ -2,10 +2,19 @@
 # paper scenarios, checked by paper_stats.py against bands from large reference batches
 # (tests/statistical/reference/, README.md there says how each was made and what moved it).
 # Label `statistical`. Every check asserts the measured state; none is expected to fail.
+# The checks share one work directory with --reuse-batch: winta_helps and ablation ask for the same
+# batch (street02_short, 16 runs, 60 deg prior), which runs once per ctest invocation. The
+# fixture empties the directory first, so a batch is never carried over from an earlier build; the
+# resource lock keeps ctest -j from starting the second of the two while the first runs the batch
+# (it would only wait on paper_stats.py's file lock, holding a ctest slot).
+set(_paper_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+add_test(NAME statistical_paper_work_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${_paper_work})
+set_tests_properties(statistical_paper_work_clean PROPERTIES LABELS statistical FIXTURES_SETUP paper_work)
 foreach(check winta_helps winta_equal ablation golden nees)
   add_test(NAME statistical_paper_${check}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_stats.py --winta $<TARGET_FILE:winta>
-                   --check ${check} --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+                   --check ${check} --work ${_paper_work} --reuse-batch)
   set_tests_properties(statistical_paper_${check} PROPERTIES LABELS statistical TIMEOUT 600
-                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} FIXTURES_REQUIRED paper_work)
 endforeach()
+set_tests_properties(statistical_paper_winta_helps statistical_paper_ablation PROPERTIES RESOURCE_LOCK paper_street02_60deg)

@@ -28,6 +28,8 @@ Exit 0 = pass, 1 = claim/test failed, 2 = usage/batch error. A batch error, a mi
 script error is always a failure.
 """
 import argparse
+import fcntl
+import hashlib
 import json
 import math
 import os
@@ -75,25 +77,43 @@ GOLDEN_METRICS = ["startup_heading_rmse_deg", "heading_rmse_deg", "position_rmse
 GOLDEN_TOL = {"rel": 0.02, "abs": 1e-3}
 
 
+def file_digest(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
 def run_batch(winta, scen, work, sets, runs=None, extra=(), reuse=False):
-    out = os.path.join(work, scen)
-    cmd = [winta, "mc", os.path.join(HERE, "scenarios", scen + ".json"), "--threads", "2", "--out", out, "--force", "--quiet"]
+    """Runs one `winta mc` batch in work/<scen>-<digest of its arguments>/ and returns (summary, cmd,
+    run_dir). Checks that ask for the same batch (winta_helps and ablation: same scenario, prior and
+    runs) share the directory: with reuse, a batch already run there by the same command and the
+    same binary (sha256 in batch_command.txt) is read instead of run again. A lock makes a second
+    check started meanwhile (ctest -j) wait for the first one's batch."""
+    args = ["mc", os.path.join(HERE, "scenarios", scen + ".json"), "--threads", "2", "--force", "--quiet"]
     if runs:
-        cmd += ["--runs", str(runs)]
-    cmd += list(extra)
+        args += ["--runs", str(runs)]
+    args += list(extra)
     for s in sets:
-        cmd += ["--set", s]
-    done = os.path.join(out, "batch_command.txt")
-    if reuse and os.path.exists(done) and open(done).read() == " ".join(cmd):
-        print("reusing", out, flush=True)
-        return json.load(open(os.path.join(out, "summary.json"))), cmd
-    print("+", " ".join(cmd), flush=True)
-    r = subprocess.run(cmd)
-    if r.returncode != 0:
-        print("winta mc failed with", r.returncode)
-        sys.exit(2)
-    open(done, "w").write(" ".join(cmd))
-    return json.load(open(os.path.join(out, "summary.json"))), cmd
+        args += ["--set", s]
+    out = os.path.join(work, scen + "-" + hashlib.sha256(" ".join(args).encode()).hexdigest()[:12])
+    cmd = [winta] + args[:2] + ["--out", out] + args[2:]
+    stamp = " ".join(cmd) + "\nbinary sha256 " + file_digest(winta)
+    os.makedirs(work, exist_ok=True)
+    with open(out + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        done = os.path.join(out, "batch_command.txt")
+        if reuse and os.path.exists(done) and open(done).read() == stamp:
+            print("reusing", out, "(same command, same binary)", flush=True)
+            return json.load(open(os.path.join(out, "summary.json"))), cmd, out
+        print("+", " ".join(cmd), flush=True)
+        r = subprocess.run(cmd)
+        if r.returncode != 0:
+            print("winta mc failed with", r.returncode)
+            sys.exit(2)
+        open(done, "w").write(stamp)
+        return json.load(open(os.path.join(out, "summary.json"))), cmd, out
 
 
 def stat(S, m, k):
@@ -269,15 +289,14 @@ def main():
     ap.add_argument("--make-reference", action="store_true", help="write tests/statistical/reference/<check>.json")
     ap.add_argument("--runs", type=int, default=None, help="with --make-reference: the reference batch size")
     ap.add_argument("--seed", type=int, default=None, help="with --make-reference: its master seed")
-    ap.add_argument("--reuse-batch", action="store_true", help="reuse the batch in --work if it was run by the same command")
+    ap.add_argument("--reuse-batch", action="store_true", help="reuse the batch in --work if it was run by the same command and binary (another check's)")
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="winta_stat_")
     scen = SCEN[a.check]
     sets = CHECK_SETS[a.check] + a.set
     runs = a.runs if a.make_reference else CHECK_RUNS[a.check]
     extra = ["--seed", str(a.seed)] if a.make_reference and a.seed is not None else []
-    S, cmd = run_batch(a.winta, scen, os.path.join(work, a.check), sets, runs, extra, a.reuse_batch)
-    run_dir = os.path.join(work, a.check, scen)
+    S, cmd, run_dir = run_batch(a.winta, scen, work, sets, runs, extra, a.reuse_batch)
     if a.make_reference:
         if a.check not in PAIRS:
             print("--make-reference applies to", sorted(PAIRS))
