@@ -4,10 +4,12 @@
 // hashed voxel map of bounded radius. Fed only what a real LIO gets: scans with per-point
 // times, raw IMU increments and the calibrated mounting.
 //
-// Local frame l: gravity-aligned (levelled from the accelerometers during the static start),
-// z down, yaw 0 and origin at the start body pose. WinTA-GIL's registration (Eq. (8)) estimates
-// only yaw and translation between l and n, so l must be level; stock FAST-LIO2 maps in the
-// first IMU frame instead, which is not levelled.
+// Local frame l: levelled from the accelerometers over the start window, z down, yaw 0 and origin
+// at the start body pose; the map lives in it. Gravity in l is estimated (lio_state.h), and the
+// output is expressed in l' = C l, re-levelled by that estimate (gravity_levelling.h): WinTA-GIL's
+// registration (Eq. (8)) estimates only yaw and translation between l' and n, so l' must be level
+// even when the start window was an acceleration. Stock FAST-LIO2 maps in the first IMU frame
+// instead, which is not levelled.
 #include <deque>
 #include <optional>
 #include <vector>
@@ -34,7 +36,7 @@ class LidarInertialOdometry {
 
   // IMU samples in time order; all samples up to a scan's end must arrive before add_scan.
   void add_imu(const ImuSample& s);
-  // Processes one sweep; nullopt until the static initialization is complete (or for a scan
+  // Processes one sweep; nullopt until the start window is complete (or for a scan
   // that ends before the current state time).
   std::optional<OdometrySample> add_scan(const LidarScan& scan);
 

@@ -366,9 +366,9 @@ void bind_winta_consistent(Binder& b, est::WintaConsistency& o) {
 void bind_lio(Binder& b, est::LioOptions& o) {
   b.field("init_static_duration_s", o.init_static_duration_s, kPos, "static data that completes the init [s]");
   b.field("init_moving_sigma_vel_mps", o.init_moving_sigma_vel_mps, kPos,
-          "start velocity sigma when motion was seen before the start window [m/s]");
+          "start velocity sigma when the start is not a standstill (motion seen, or refuted by the first scans) [m/s]");
   b.field("init_moving_sigma_gravity_tilt_rad", o.init_moving_sigma_gravity_tilt_rad, between(1e-6, 0.99),
-          "start gravity-direction sigma when motion was seen before the start window [rad]");
+          "start gravity-direction sigma when the start is not a standstill (motion seen, or refuted by the first scans) [rad]");
   b.field("min_range_m", o.min_range_m, kNonNeg, "drop closer points [m]");
   b.field("max_range_m", o.max_range_m, kPos, "drop farther points [m]");
   b.field("point_stride", o.point_stride, between(1, 100), "keep every n-th raw point");
