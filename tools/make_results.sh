@@ -2,7 +2,7 @@
 # Regenerates results/ (the paper suite, issue 8) with ONE command:
 #
 #   tools/make_results.sh                      # 200 runs per scenario
-#   RUNS=100 tools/make_results.sh             # 100 runs per scenario (the committed results, session 4)
+#   RUNS=100 tools/make_results.sh             # 100 runs per scenario (the size of the committed results)
 #   RUNS=50 tools/make_results.sh              # smaller preliminary version
 #   WINTA=build-h11/bin/winta THREADS=2 OUT=out/paper tools/make_results.sh
 #   tools/make_results.sh --tables-only        # only re-combine existing batches in $OUT

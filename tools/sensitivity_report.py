@@ -133,12 +133,7 @@ def paired(runs, a, b, metric, seed):
     return c
 
 
-def label(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, (int, float)):
-        return "%g" % v
-    return str(v)
+label = report_paired.value_label
 
 
 def fmt(x, digits=3):
@@ -185,14 +180,7 @@ class Factor:
                     self.results[(p["index"], a, b, k)] = paired(p["runs"], a, b, k, seed)
 
     def levels(self, prm):
-        vals = []
-        for p in self.points:
-            v = p["params"].get(prm)
-            if v not in vals:
-                vals.append(v)
-        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
-            vals.sort()
-        return vals
+        return report_paired.levels(self.points, prm)
 
     def point_label(self, p):
         return ", ".join("%s=%s" % (short(k), label(p["params"][k])) for k in self.params if k in p["params"])

@@ -113,13 +113,15 @@ def counts(cells):
 SWEEP_METRICS = ["heading_rmse_deg", "startup_heading_rmse_deg", "recovery_heading_rmse_deg", "position_rmse_m"]
 
 
-def _label(v):
+def value_label(v):
+    """A swept value as text: booleans as true/false, numbers %g."""
     if isinstance(v, bool):
         return "true" if v else "false"
     return "%g" % v if isinstance(v, (int, float)) else str(v)
 
 
-def _levels(points, prm):
+def levels(points, prm):
+    """The distinct values of sweep parameter prm over the points, sorted when all are numbers."""
     vals = []
     for p in points:
         v = p["params"].get(prm)
@@ -149,14 +151,14 @@ def _unit(k):
 
 
 def _heatmap_1d(points, param, pairs, cells, k):
-    lv = _levels(points, param)
+    lv = levels(points, param)
     grid = {}
     for i, pr in enumerate(pairs):
         for idx, c in cells.get((pr, k), {}).items():
             p = next(q for q in points if q["index"] == idx)
             grid[(i, lv.index(p["params"][param]))] = c
     fig, ax = plt.subplots(figsize=(1.3 * len(lv) + 4.5, 0.8 * len(pairs) + 1.8))
-    draw_heatmap(ax, grid, [_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
+    draw_heatmap(ax, grid, [value_label(v) for v in lv], ["A = %s\nB = %s" % (name(a), name(b)) for a, b in pairs],
                  "A - B [%s]" % _unit(k), origin="upper")
     ax.set_xlabel(param)
     return fig
@@ -165,7 +167,7 @@ def _heatmap_1d(points, param, pairs, cells, k):
 def _heatmap_2d(points, params, pairs, cells, k):
     """One panel per (variant, reference): rows = the second parameter's levels, columns = the first's."""
     pa, pb = params
-    la, lb = _levels(points, pa), _levels(points, pb)
+    la, lb = levels(points, pa), levels(points, pb)
     vs = [a for a in VARIANTS if any(pr[0] == a for pr in pairs)]
     rs = [b for b in REFERENCES if any(pr[1] == b for pr in pairs)]
     fig, axes = plt.subplots(len(vs), len(rs), figsize=(5.6 * len(rs), 0.5 * len(lb) * len(vs) + 2.6 * len(vs)),
@@ -178,7 +180,7 @@ def _heatmap_2d(points, params, pairs, cells, k):
         if not grid:
             ax.set_visible(False)
             continue
-        draw_heatmap(ax, grid, [_label(v) for v in la], [_label(v) for v in lb], "A - B [%s]" % _unit(k))
+        draw_heatmap(ax, grid, [value_label(v) for v in la], [value_label(v) for v in lb], "A - B [%s]" % _unit(k))
         ax.set_xlabel(pa, fontsize=8)
         ax.set_ylabel(pb if c == 0 else "", fontsize=8)
         ax.set_title("A = %s, B = %s" % (name(a), name(b)), fontsize=8)
@@ -188,7 +190,7 @@ def _heatmap_2d(points, params, pairs, cells, k):
 
 def _verdict_figure(points, params, rows, cells):
     """Every (pair, metric) (rows) x every point (columns), coloured by verdict."""
-    labels = [", ".join("%s=%s" % (q.split(".")[-1], _label(p["params"][q])) for q in params if q in p["params"])
+    labels = [", ".join("%s=%s" % (q.split(".")[-1], value_label(p["params"][q])) for q in params if q in p["params"])
               for p in points]
     grid = {}
     for i, row in enumerate(rows):
