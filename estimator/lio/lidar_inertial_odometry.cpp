@@ -85,7 +85,7 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   x_.P.diagonal().segment<3>(kBg).setConstant(opt_.init_sigma_gyro_bias_rad_s * opt_.init_sigma_gyro_bias_rad_s);
   x_.P.diagonal().segment<3>(kBa).setConstant(s_ba * s_ba);
   set_motion_priors(r.standstill_assumed ? opt_.init_sigma_vel_mps : opt_.init_moving_sigma_vel_mps,
-                    r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
+                    r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad), 0.0);
   standstill_checks_left_ = r.standstill_assumed ? opt_.standstill_check_scans : 0;
   last_imu_used_ = ImuSample{};
   last_imu_used_.t_s = r.t_s;
@@ -97,37 +97,91 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   initialized_ = true;
 }
 
-void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2) {
-  // Velocity and gravity made independent of the rest with these sigmas; gravity's norm keeps the
-  // accelerometer bias's sigma.
+// Velocity and gravity made independent of the rest with these sigmas (gravity's norm keeps the
+// accelerometer bias's sigma), as if placed dt_s before the state: the propagation over dt_s that a
+// prior at the previous posterior would have had then correlates them with the position, p += v dt
+// + dg dt^2 / 2 and v += dg dt, so that the next registration (position) corrects them at once.
+void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2, double dt_s) {
   const int blocks[] = {kVel, kGrav};
   for (int b : blocks) {
     x_.P.block<3, kStateDim>(b, 0).setZero();
     x_.P.block<kStateDim, 3>(0, b).setZero();
   }
   const double s_ba = opt_.init_sigma_accel_bias_mps2;
-  x_.P.diagonal().segment<3>(kVel).setConstant(sigma_vel_mps * sigma_vel_mps);
-  x_.P.diagonal().segment<3>(kGrav) << sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2,
-      sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba;
+  const Eigen::Vector3d var_v = Eigen::Vector3d::Constant(sigma_vel_mps * sigma_vel_mps);
+  const Eigen::Vector3d var_g(sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2,
+                              sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba);
+  const double h = 0.5 * dt_s * dt_s;
+  for (int i = 0; i < 3; ++i) {
+    x_.P(kPos + i, kPos + i) += dt_s * dt_s * var_v(i) + h * h * var_g(i);
+    x_.P(kVel + i, kVel + i) = var_v(i) + dt_s * dt_s * var_g(i);
+    x_.P(kGrav + i, kGrav + i) = var_g(i);
+    x_.P(kPos + i, kVel + i) = x_.P(kVel + i, kPos + i) = dt_s * var_v(i) + h * dt_s * var_g(i);
+    x_.P(kPos + i, kGrav + i) = x_.P(kGrav + i, kPos + i) = h * var_g(i);
+    x_.P(kVel + i, kGrav + i) = x_.P(kGrav + i, kVel + i) = dt_s * var_g(i);
+  }
 }
 
 // The first registrations after an assumed standstill test it: at rest the scans do not move, so
 // the position corrections, normalized by their predicted covariance, sum to a chi-square with
 // 3 dof per scan. Beyond its (1 - standstill_check_alpha) quantile (and 2 cm in the last scan) the
-// standstill is refuted - the start was a constant acceleration or velocity the IMU could not see -
-// and velocity and gravity get the moving-start priors from here on (the map keeps its tilt,
-// which the gravity state can now take up).
-void LidarInertialOdometry::check_standstill(const Eigen::Vector3d& p_pred, const Eigen::Matrix3d& P_pred) {
-  if (standstill_checks_left_ <= 0) return;
+// standstill is refuted: the start was a constant acceleration or velocity the IMU could not see.
+bool LidarInertialOdometry::standstill_refuted_by(const LioState& predicted) {
+  if (standstill_checks_left_ <= 0) return false;
   --standstill_checks_left_;
-  const Eigen::Vector3d dp = x_.p_l_m - p_pred;
-  standstill_nis_ += dp.dot(P_pred.ldlt().solve(dp));
+  const Eigen::Vector3d dp = x_.p_l_m - predicted.p_l_m;
+  standstill_nis_ += dp.dot(predicted.P.block<3, 3>(kPos, kPos).ldlt().solve(dp));
   standstill_dof_ += 3;
-  if (dp.norm() < 0.02 || standstill_nis_ < chi_square_quantile(standstill_dof_, opt_.standstill_check_alpha)) return;
+  if (dp.norm() < 0.02 || standstill_nis_ < chi_square_quantile(standstill_dof_, opt_.standstill_check_alpha))
+    return false;
   standstill_checks_left_ = 0;
   standstill_refuted_ = true;
-  const double g = x_.g_l_mps2.norm();
-  set_motion_priors(opt_.init_moving_sigma_vel_mps, g * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
+  return true;
+}
+
+const std::vector<Eigen::Vector3f>& LidarInertialOdometry::deskew_and_downsample(const LidarScan& scan,
+                                                                                 const NodeEndState& end) {
+  auto t0 = Clock::now();
+  DeskewInput din;
+  din.min_range_m = opt_.min_range_m;
+  din.max_range_m = opt_.max_range_m;
+  din.point_stride = opt_.point_stride;
+  const std::vector<Eigen::Vector3f> deskewed = deskew_scan(scan, mounting_, nodes_, end.R_l_b, end.p_l_m, din);
+  timings_.deskew_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  downsampler_.run(deskewed, static_cast<float>(opt_.scan_voxel_m), opt_.downsample_mode, &points_b_);
+  timings_.downsample_s += seconds_since(t0);
+  timings_.raw_points += deskewed.size();
+  timings_.used_points += points_b_.size();
+  return points_b_;
+}
+
+// x_ = prior updated with the scan, deskewed again while the update moves the velocity enough to
+// matter (lio_options.h, deskew_max_passes). nodes_ end up describing the final deskew.
+UpdateReport LidarInertialOdometry::register_scan(const LidarScan& scan, const LioState& prior) {
+  NodeEndState end{prior.R_l_b, prior.p_l_m, prior.v_l_mps};
+  for (int pass = 1;; ++pass) {
+    const std::vector<Eigen::Vector3f>& points_b = deskew_and_downsample(scan, end);
+    x_ = prior;
+    UpdateReport rep;
+    if (map_.empty()) return rep;  // first scan: it becomes the map; the pose stays the start pose
+    // Thin evenly (the downsampled order is spatially mixed) to bound the registration cost.
+    const std::size_t cap = static_cast<std::size_t>(opt_.max_registration_points);
+    if (cap > 0 && points_b.size() > cap) {
+      thinned_.resize(cap);
+      for (std::size_t i = 0; i < cap; ++i) thinned_[i] = points_b[i * points_b.size() / cap];
+      rep = iterated_update(opt_, map_, thinned_, &x_, &timings_);
+    } else {
+      rep = iterated_update(opt_, map_, points_b, &x_, &timings_);
+    }
+    const NodeEndState post{x_.R_l_b, x_.p_l_m, x_.v_l_mps};
+    const Eigen::Vector3d dv = post.v_l_mps - post.R_l_b * end.R_l_b.transpose() * end.v_l_mps;
+    if (pass >= opt_.deskew_max_passes || dv.norm() * (scan.t_end_s - scan.t_start_s) < opt_.redeskew_min_shift_m)
+      return rep;
+    correct_nodes(&nodes_, scan.t_end_s, end, post);
+    end = post;
+  }
 }
 
 std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& scan) {
@@ -138,43 +192,27 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
   propagate_to(opt_, scan.t_end_s, &imu_, &x_, &nodes_, &last_imu_used_);
   timings_.propagate_s += seconds_since(t0);
 
-  t0 = Clock::now();
-  DeskewInput din;
-  din.min_range_m = opt_.min_range_m;
-  din.max_range_m = opt_.max_range_m;
-  din.point_stride = opt_.point_stride;
-  const std::vector<Eigen::Vector3f> deskewed = deskew_scan(scan, mounting_, nodes_, x_.R_l_b, x_.p_l_m, din);
-  timings_.deskew_s += seconds_since(t0);
-
-  t0 = Clock::now();
-  downsampler_.run(deskewed, static_cast<float>(opt_.scan_voxel_m), opt_.downsample_mode, &points_b_);
-  const std::vector<Eigen::Vector3f>& points_b = points_b_;
-  timings_.downsample_s += seconds_since(t0);
-  timings_.raw_points += deskewed.size();
-  timings_.used_points += points_b.size();
-
-  const Eigen::Vector3d p_pred = x_.p_l_m;
-  const Eigen::Matrix3d P_pred = x_.P.block<3, 3>(kPos, kPos);
-  UpdateReport rep;
-  if (map_.empty()) {
-    // First scan: it becomes the map; the pose stays the levelled start pose.
-    rep.degenerate = false;
-  } else {
-    // Thin evenly (the downsampled order is spatially mixed) to bound the registration cost.
-    const std::size_t cap = static_cast<std::size_t>(opt_.max_registration_points);
-    if (cap > 0 && points_b.size() > cap) {
-      std::vector<Eigen::Vector3f> thin;
-      thin.reserve(cap);
-      for (std::size_t i = 0; i < cap; ++i) thin.push_back(points_b[i * points_b.size() / cap]);
-      rep = iterated_update(opt_, map_, thin, &x_, &timings_);
-    } else {
-      rep = iterated_update(opt_, map_, points_b, &x_, &timings_);
-    }
+  const LioState predicted = x_;
+  UpdateReport rep = register_scan(scan, predicted);
+  const bool registered = !rep.degenerate && rep.iterations > 0;
+  if (registered && standstill_refuted_by(predicted)) {
+    // The scans so far were deskewed and registered at zero velocity while the vehicle moved: this
+    // scan is registered again from its prediction with the moving-start priors on velocity and
+    // gravity, placed at the last scan that fixed the position (degenerate scans between were
+    // left to the zero-velocity prediction). The map keeps the earlier sweeps, smeared by at most
+    // the distance of one sweep at the start speed: rebuilt from this scan alone, a narrow-FOV map
+    // left the next registrations degenerate and lost more runs (results/moving_start/README.md).
+    x_ = predicted;
+    set_motion_priors(opt_.init_moving_sigma_vel_mps, x_.g_l_mps2.norm() * std::tan(opt_.init_moving_sigma_gravity_tilt_rad),
+                      x_.t_s - t_last_position_fix_s_);
+    const LioState reprior = x_;
+    rep = register_scan(scan, reprior);
   }
+  if (registered || map_.empty()) t_last_position_fix_s_ = x_.t_s;  // the first scan defines the origin
   last_update_ = rep;
-  if (!rep.degenerate && rep.iterations > 0) check_standstill(p_pred, P_pred);
 
   t0 = Clock::now();
+  const std::vector<Eigen::Vector3f>& points_b = points_b_;
   std::vector<Eigen::Vector3f> points_l(points_b.size());
   const Eigen::Matrix3f R = x_.R_l_b.cast<float>();
   const Eigen::Vector3f p = x_.p_l_m.cast<float>();

@@ -23,6 +23,7 @@
 #include "estimator/lio/lio_options.h"
 #include "estimator/lio/lio_state.h"
 #include "estimator/lio/lio_timings.h"
+#include "estimator/lio/scan_deskew.h"
 #include "estimator/lio/static_initializer.h"
 #include "estimator/lio/voxel_downsample.h"
 #include "estimator/lio/voxel_hash_map.h"
@@ -51,8 +52,10 @@ class LidarInertialOdometry {
  private:
   void initialize(const StaticInitResult& r);
   OdometrySample make_output(const UpdateReport& rep) const;
-  void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2);
-  void check_standstill(const Eigen::Vector3d& p_pred, const Eigen::Matrix3d& P_pred);
+  void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2, double dt_s);
+  bool standstill_refuted_by(const LioState& predicted);
+  const std::vector<Eigen::Vector3f>& deskew_and_downsample(const LidarScan& scan, const NodeEndState& end);
+  UpdateReport register_scan(const LidarScan& scan, const LioState& prior);
 
   LioOptions opt_;
   Mounting mounting_;
@@ -66,11 +69,13 @@ class LidarInertialOdometry {
   VoxelHashMap map_;
   VoxelDownsampler downsampler_;
   std::vector<Eigen::Vector3f> points_b_;  // downsampled scan (body frame), reused between scans
+  std::vector<Eigen::Vector3f> thinned_;   // points_b_ thinned for the update, reused between scans
   Eigen::Vector3d p_last_prune_l_m_ = Eigen::Vector3d::Zero();
   UpdateReport last_update_;
   LioTimings timings_;
   int standstill_checks_left_ = 0;
   bool standstill_refuted_ = false;
+  double t_last_position_fix_s_ = 0.0;  // last scan whose pose a registration fixed (or the map seed)  // the map holds sweeps deskewed with a guessed velocity
   double standstill_nis_ = 0.0;  // sum of the checked position corrections' NIS
   int standstill_dof_ = 0;
 };

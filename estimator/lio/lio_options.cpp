@@ -45,6 +45,8 @@ std::vector<std::string> LioOptions::validate() const {
   need(accel_bias_rw_mps3_rthz >= 0, "accel_bias_rw_mps3_rthz must be >= 0");
   need(init_sigma_rot_rad > 0, "init_sigma_rot_rad must be > 0");
   need(init_sigma_vel_mps > 0, "init_sigma_vel_mps must be > 0");
+  need(deskew_max_passes >= 1 && deskew_max_passes <= 10, "deskew_max_passes must be in [1, 10]");
+  need(redeskew_min_shift_m > 0, "redeskew_min_shift_m must be > 0");
   need(standstill_check_scans >= 0, "standstill_check_scans must be >= 0");
   need(standstill_check_alpha > 0 && standstill_check_alpha < 0.5, "standstill_check_alpha must be in (0, 0.5)");
   need(init_moving_sigma_vel_mps > 0, "init_moving_sigma_vel_mps must be > 0");

@@ -67,6 +67,13 @@ struct LioOptions {
   // VLP-16 street canyon under 0.5 % drift (the measured trade-off: estimator/lio/README.md).
   int max_registration_points = 800;   // [-] evenly thinned to at most this many for the update (0 = all); default 800
   double point_sigma_m = 0.05;         // [m] std of one point-to-plane residual; default 0.05
+  // A scan is deskewed with the predicted velocity. When the update corrects that velocity by dv,
+  // the sweep was smeared by up to |dv| T_sweep (0.3 m at the 3 m/s of a start in motion), a bias
+  // the point-to-plane residuals do not model: the scan is deskewed again with the corrected
+  // velocity and registered again from the same prediction, up to deskew_max_passes times, while
+  // |dv| T_sweep exceeds redeskew_min_shift_m. In steady tracking dv is mm/s and one pass is made.
+  int deskew_max_passes = 3;           // [-] deskew + update passes per scan (1 = FAST-LIO's single pass); default 3
+  double redeskew_min_shift_m = 0.01;  // [m] deskew again when the velocity correction moves points this much; default 0.01
   // Both thresholds are sums over the registered points (an "effective number of points" along the
   // weakest direction). The flag scales with max_registration_points (5 at 1000 -> 4 at 800), so a scan
   // is called degenerate about as often as before. The remapping threshold stays 5: lowered with the

@@ -63,4 +63,16 @@ std::vector<Eigen::Vector3f> deskew_scan(const LidarScan& scan, const Mounting& 
   return out;
 }
 
+void correct_nodes(std::vector<ImuPoseNode>* nodes, double t_end_s, const NodeEndState& prior,
+                   const NodeEndState& posterior) {
+  const Eigen::Matrix3d R_corr = posterior.R_l_b * prior.R_l_b.transpose();
+  const Eigen::Vector3d dv = posterior.v_l_mps - R_corr * prior.v_l_mps;
+  for (ImuPoseNode& n : *nodes) {
+    n.p_l_m = posterior.p_l_m + R_corr * (n.p_l_m - prior.p_l_m) - dv * (t_end_s - n.t_s);
+    n.R_l_b = R_corr * n.R_l_b;
+    n.v_l_mps = R_corr * n.v_l_mps + dv;
+    n.a_l_mps2 = R_corr * n.a_l_mps2;
+  }
+}
+
 }  // namespace winta::est

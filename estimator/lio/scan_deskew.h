@@ -23,4 +23,19 @@ std::vector<Eigen::Vector3f> deskew_scan(const LidarScan& scan, const Mounting& 
                                          const std::vector<ImuPoseNode>& nodes, const Eigen::Matrix3d& R_l_end,
                                          const Eigen::Vector3d& p_l_end, const DeskewInput& in);
 
+// The propagation nodes of a scan moved onto a corrected end state (pose R/p and velocity v at
+// t_end_s), for a second deskew after the update: the correction's rigid part (end pose prior ->
+// posterior) is applied to every node, and its velocity part dv = v_post - R_corr v_prior as a
+// constant velocity error over the scan (p -= dv (t_end - t)). A rigid correction leaves the
+// deskewed points unchanged; dv moves each point by dv (t_end - t), up to 0.3 m in a 0.1 s sweep at
+// the 3 m/s of a start in motion. The in-scan acceleration error (gravity correction, dg dt^2 / 2,
+// below 1 cm for a 0.1 s sweep and a 1.5 m/s^2 tilt error) is left in.
+struct NodeEndState {
+  Eigen::Matrix3d R_l_b;
+  Eigen::Vector3d p_l_m;
+  Eigen::Vector3d v_l_mps;
+};
+void correct_nodes(std::vector<ImuPoseNode>* nodes, double t_end_s, const NodeEndState& prior,
+                   const NodeEndState& posterior);
+
 }  // namespace winta::est

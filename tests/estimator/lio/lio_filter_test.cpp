@@ -173,6 +173,58 @@ TEST(ScanDeskew, RestoresStaticGeometryOfMovingTurningScan) {
   EXPECT_GT(max_raw, 0.8);   // the distortion the deskew removed
 }
 
+// A second deskew after an update (LidarInertialOdometry::register_scan): nodes moved onto a
+// corrected end state. A rigid correction of the end pose leaves the deskewed points where they
+// were; a velocity correction dv moves the point measured at t by -R_end^T dv (t_end - t).
+TEST(ScanDeskew, CorrectedNodesMoveEachPointByTheVelocityCorrectionTimesItsAge) {
+  const PlanarMotion m = turning_motion();
+  const auto world = winta::test::structured_room();
+  winta::test::SpinningLidar lidar;
+  const Mounting mt = winta::test::test_mounting();
+  const double t0 = 3.0;
+  const LidarScan scan = winta::test::synth_scan(world, lidar, mt, m, t0, 1);
+  LioOptions opt;
+  LioState x = truth_state(m, t0);
+  std::deque<ImuSample> buf;
+  for (const auto& s : winta::test::imu_stream(m, 4.0, 200.0)) buf.push_back(s);
+  ImuSample last;
+  std::vector<ImuPoseNode> nodes;
+  propagate_to(opt, scan.t_end_s, &buf, &x, &nodes, &last);
+  DeskewInput din;
+  din.min_range_m = 0.0;
+  const auto q_ref = deskew_scan(scan, mt, nodes, x.R_l_b, x.p_l_m, din);
+
+  const NodeEndState prior{x.R_l_b, x.p_l_m, x.v_l_mps};
+  NodeEndState rigid = prior;
+  rigid.R_l_b = so3_exp(Eigen::Vector3d(0.02, -0.01, 0.3)).toRotationMatrix() * prior.R_l_b;
+  rigid.p_l_m += Eigen::Vector3d(1.0, -2.0, 0.5);
+  rigid.v_l_mps = rigid.R_l_b * prior.R_l_b.transpose() * prior.v_l_mps;  // the velocity turns with the pose
+  std::vector<ImuPoseNode> moved = nodes;
+  correct_nodes(&moved, scan.t_end_s, prior, rigid);
+  const auto q_rigid = deskew_scan(scan, mt, moved, rigid.R_l_b, rigid.p_l_m, din);
+  ASSERT_EQ(q_rigid.size(), q_ref.size());
+  double max_rigid = 0.0;
+  for (std::size_t i = 0; i < q_ref.size(); ++i) max_rigid = std::max(max_rigid, static_cast<double>((q_rigid[i] - q_ref[i]).norm()));
+  EXPECT_LT(max_rigid, 1e-4);  // float arithmetic only
+
+  NodeEndState faster = rigid;
+  const Eigen::Vector3d dv(2.0, -1.0, 0.5);
+  faster.v_l_mps += dv;
+  moved = nodes;
+  correct_nodes(&moved, scan.t_end_s, prior, faster);
+  const auto q_fast = deskew_scan(scan, mt, moved, faster.R_l_b, faster.p_l_m, din);
+  ASSERT_EQ(q_fast.size(), q_ref.size());
+  double max_dev = 0.0, max_shift = 0.0;
+  for (std::size_t i = 0; i < q_ref.size(); ++i) {
+    const double age = scan.t_end_s - (scan.t_start_s + scan.points[i].t_offset_s);
+    const Eigen::Vector3d expected = q_ref[i].cast<double>() - faster.R_l_b.transpose() * dv * age;
+    max_dev = std::max(max_dev, (q_fast[i].cast<double>() - expected).norm());
+    max_shift = std::max(max_shift, static_cast<double>((q_fast[i] - q_ref[i]).norm()));
+  }
+  EXPECT_LT(max_dev, 1e-4);
+  EXPECT_GT(max_shift, 0.2);  // |dv| = 2.3 m/s over a 0.1 s sweep: the test sees the correction
+}
+
 // A map of the true world points seen along the first seconds of the route.
 VoxelHashMap truth_map(const LioOptions& opt, const PlanarMotion& m, const winta::test::BoxWorld& world,
                        const winta::test::SpinningLidar& lidar, const Mounting& mt, double t_until) {

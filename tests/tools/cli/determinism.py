@@ -3,7 +3,9 @@
   * runs.jsonl content (sorted by run) for `winta mc --threads 1` vs `--threads 2`,
   * shards 0/2 + 1/2 merged with `winta merge` vs one batch,
   * every output file of `winta run` run twice (only files that by design hold wall-clock
-    figures may differ; they are listed in WALL_CLOCK and reported).
+    figures may differ; they are listed in WALL_CLOCK and reported),
+  * `winta run --batch-run 1` reproduces run 1 of the batch (seed, monte_carlo.vary draws, every
+    method metric), so a batch run can be inspected with the full per-run outputs.
 
 usage: determinism.py WINTA_BINARY SCENARIO [--runs N] [--keep]
 """
@@ -69,6 +71,14 @@ def main():
             pc = os.path.join(t2, name)
             if os.path.exists(pa) and os.path.exists(pc) and open(pa, "rb").read() != open(pc, "rb").read():
                 fails.append("%s differs between --threads 1 and --threads 2" % name)
+
+        rb = os.path.join(tmp, "rb")
+        sh([winta, "run", scenario, "--batch-run", "1", "--out", rb])
+        rerun = json.load(open(os.path.join(rb, "metrics.json")))
+        record = json.loads(next(l for l in a if json.loads(l)["run"] == 1))
+        if rerun["seed"] != record["seed"] or rerun["methods"] != record["methods"]:
+            fails.append("winta run --batch-run 1 differs from run 1 of the batch (seed %s vs %s)"
+                         % (rerun["seed"], record["seed"]))
 
         r1, r2 = os.path.join(tmp, "r1"), os.path.join(tmp, "r2")
         sh([winta, "run", scenario, "--seed", "5", "--out", r1])
