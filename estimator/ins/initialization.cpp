@@ -142,7 +142,14 @@ LevelledStart start_in_motion(const LocalNedFrame& frame, const std::vector<ImuS
   for (std::size_t i = i0 + 1; i < gnss.size(); ++i) {  // velocity from the next epoch (one epoch of look-ahead)
     if (gnss[i].status == GnssStatus::None) continue;
     const double dt = gnss[i].t_s - gnss[i0].t_s;
-    if (dt > 0 && dt < o.alignment_max_gap_s) s.x0.v_n_mps = (gnss[i].p_n_m - gnss[i0].p_n_m) / dt;
+    if (dt > 0 && dt < o.alignment_max_gap_s) {
+      s.x0.v_n_mps = (gnss[i].p_n_m - gnss[i0].p_n_m) / dt;
+      // the difference of two fixes carries both fixes' noise: with single-point fixes (sigma 15 m)
+      // that is ~20 m/s, which a sigma of moving_velocity_sigma_mps would claim to know to 0.5 m/s
+      const double sigma_diff = std::sqrt(gnss[i].sigma_ned_m.squaredNorm() + gnss[i0].sigma_ned_m.squaredNorm()) /
+                                (std::sqrt(3.0) * dt);
+      s.velocity_sigma_mps = std::max(s.velocity_sigma_mps, sigma_diff);
+    }
     break;
   }
   s.roll_pitch_sigma_deg = o.unlevelled_roll_pitch_sigma_deg;

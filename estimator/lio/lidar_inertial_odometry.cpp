@@ -85,7 +85,7 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   x_.P.diagonal().segment<3>(kBg).setConstant(opt_.init_sigma_gyro_bias_rad_s * opt_.init_sigma_gyro_bias_rad_s);
   x_.P.diagonal().segment<3>(kBa).setConstant(s_ba * s_ba);
   set_motion_priors(r.standstill_assumed ? opt_.init_sigma_vel_mps : opt_.init_moving_sigma_vel_mps,
-                    r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad), 0.0);
+                    r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
   standstill_checks_left_ = r.standstill_assumed ? opt_.standstill_check_scans : 0;
   last_imu_used_ = ImuSample{};
   last_imu_used_.t_s = r.t_s;
@@ -97,29 +97,18 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   initialized_ = true;
 }
 
-// Velocity and gravity made independent of the rest with these sigmas (gravity's norm keeps the
-// accelerometer bias's sigma), as if placed dt_s before the state: the propagation over dt_s that a
-// prior at the previous posterior would have had then correlates them with the position, p += v dt
-// + dg dt^2 / 2 and v += dg dt, so that the next registration (position) corrects them at once.
-void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2, double dt_s) {
+void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2) {
+  // Velocity and gravity made independent of the rest with these sigmas; gravity's norm keeps the
+  // accelerometer bias's sigma.
   const int blocks[] = {kVel, kGrav};
   for (int b : blocks) {
     x_.P.block<3, kStateDim>(b, 0).setZero();
     x_.P.block<kStateDim, 3>(0, b).setZero();
   }
   const double s_ba = opt_.init_sigma_accel_bias_mps2;
-  const Eigen::Vector3d var_v = Eigen::Vector3d::Constant(sigma_vel_mps * sigma_vel_mps);
-  const Eigen::Vector3d var_g(sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2,
-                              sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba);
-  const double h = 0.5 * dt_s * dt_s;
-  for (int i = 0; i < 3; ++i) {
-    x_.P(kPos + i, kPos + i) += dt_s * dt_s * var_v(i) + h * h * var_g(i);
-    x_.P(kVel + i, kVel + i) = var_v(i) + dt_s * dt_s * var_g(i);
-    x_.P(kGrav + i, kGrav + i) = var_g(i);
-    x_.P(kPos + i, kVel + i) = x_.P(kVel + i, kPos + i) = dt_s * var_v(i) + h * dt_s * var_g(i);
-    x_.P(kPos + i, kGrav + i) = x_.P(kGrav + i, kPos + i) = h * var_g(i);
-    x_.P(kVel + i, kGrav + i) = x_.P(kGrav + i, kVel + i) = dt_s * var_g(i);
-  }
+  x_.P.diagonal().segment<3>(kVel).setConstant(sigma_vel_mps * sigma_vel_mps);
+  x_.P.diagonal().segment<3>(kGrav) << sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2,
+      sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba;
 }
 
 // The first registrations after an assumed standstill test it: at rest the scans do not move, so
@@ -196,19 +185,27 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
   UpdateReport rep = register_scan(scan, predicted);
   const bool registered = !rep.degenerate && rep.iterations > 0;
   if (registered && standstill_refuted_by(predicted)) {
-    // The scans so far were deskewed and registered at zero velocity while the vehicle moved: this
-    // scan is registered again from its prediction with the moving-start priors on velocity and
-    // gravity, placed at the last scan that fixed the position (degenerate scans between were
-    // left to the zero-velocity prediction). The map keeps the earlier sweeps, smeared by at most
-    // the distance of one sweep at the start speed: rebuilt from this scan alone, a narrow-FOV map
-    // left the next registrations degenerate and lost more runs (results/moving_start/README.md).
+    // The scans so far were deskewed and registered at zero velocity while the vehicle moved. This
+    // scan is registered again from its prediction redone with the velocity the registrations imply
+    // since the last scan that fixed the position (degenerate scans between were left to the zero
+    // velocity), with that velocity's sigma and the moving-start prior on gravity. The map keeps
+    // the earlier sweeps (smeared by at most one sweep's travel at the start speed): rebuilt from
+    // this scan alone, a narrow-FOV map left the next registrations degenerate, and letting the
+    // registration find the velocity itself (a wide prior correlated with the position) let the
+    // smeared map's errors through as velocity and lost more runs (results/moving_start/README.md).
+    const Eigen::Vector3d p_registered = x_.p_l_m;
     x_ = predicted;
-    set_motion_priors(opt_.init_moving_sigma_vel_mps, x_.g_l_mps2.norm() * std::tan(opt_.init_moving_sigma_gravity_tilt_rad),
-                      x_.t_s - t_last_position_fix_s_);
+    x_.v_l_mps = (p_registered - p_last_position_fix_l_m_) / (x_.t_s - t_last_position_fix_s_);
+    x_.p_l_m = p_registered;
+    set_motion_priors(opt_.refuted_standstill_sigma_vel_mps,
+                      x_.g_l_mps2.norm() * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
     const LioState reprior = x_;
     rep = register_scan(scan, reprior);
   }
-  if (registered || map_.empty()) t_last_position_fix_s_ = x_.t_s;  // the first scan defines the origin
+  if (registered || map_.empty()) {  // the first scan defines the origin
+    t_last_position_fix_s_ = x_.t_s;
+    p_last_position_fix_l_m_ = x_.p_l_m;
+  }
   last_update_ = rep;
 
   t0 = Clock::now();

@@ -52,7 +52,7 @@ class LidarInertialOdometry {
  private:
   void initialize(const StaticInitResult& r);
   OdometrySample make_output(const UpdateReport& rep) const;
-  void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2, double dt_s);
+  void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2);
   bool standstill_refuted_by(const LioState& predicted);
   const std::vector<Eigen::Vector3f>& deskew_and_downsample(const LidarScan& scan, const NodeEndState& end);
   UpdateReport register_scan(const LidarScan& scan, const LioState& prior);
@@ -75,6 +75,7 @@ class LidarInertialOdometry {
   LioTimings timings_;
   int standstill_checks_left_ = 0;
   bool standstill_refuted_ = false;
+  Eigen::Vector3d p_last_position_fix_l_m_ = Eigen::Vector3d::Zero();
   double t_last_position_fix_s_ = 0.0;  // last scan whose pose a registration fixed (or the map seed)  // the map holds sweeps deskewed with a guessed velocity
   double standstill_nis_ = 0.0;  // sum of the checked position corrections' NIS
   int standstill_dof_ = 0;

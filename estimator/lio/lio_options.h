@@ -101,6 +101,10 @@ struct LioOptions {
   double standstill_check_alpha = 1e-4;  // [-] false-refutation probability of the chi-square test; default 1e-4
   double init_moving_sigma_vel_mps = 3.0;           // [m/s] velocity; default 3
   double init_moving_sigma_gravity_tilt_rad = 0.2;  // [rad] gravity direction (atan(a/g), a <= 2 m/s^2); default 0.2
+  // After a refuted standstill the velocity is the registrations' mean since the last position fix:
+  // it differs from the current one by up to a dt / 2 (0.3 m/s at 2 m/s^2 over 0.3 s) plus the
+  // registration noise over dt (a few cm / 0.1-0.3 s).
+  double refuted_standstill_sigma_vel_mps = 0.5;  // [m/s] that velocity's sigma; default 0.5
 
   // Names every field that is out of range; empty when the options are usable.
   std::vector<std::string> validate() const;

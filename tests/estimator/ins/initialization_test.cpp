@@ -68,6 +68,30 @@ TEST(Initialization, DetectsStaticStartLevelsAndRemovesGyroBias) {
   EXPECT_LT(std::sqrt(init.P0(BG_ID + 2, BG_ID + 2)), 0.2 * 50.0 * kDegToRad / 3600.0);
 }
 
+// A start at speed on single-point fixes (sigma 15 m): too coarse for the in-motion levelling, so
+// the velocity comes from the difference of the first two fixes, and its sigma is that difference's
+// (sqrt(2) 15 m over 1 s per axis), not the 0.5 m/s of moving_velocity_sigma_mps.
+TEST(Initialization, VelocityFromTwoCoarseFixesCarriesTheirNoise) {
+  test::DriveProfile prof;
+  prof.static_s = 0.0;
+  prof.accel_s = 0.0;
+  prof.v0_mps = 10.0;
+  prof.total_s = 10.0;
+  const test::SyntheticDrive d = test::make_drive(prof);
+  const Eigen::Vector3d sigma(15.0, 15.0, 25.0);
+  const auto gnss = test::make_gnss<Rng>(d, Eigen::Vector3d::Zero(), 1.0, sigma, nullptr);
+  const InitialHeading h{prof.yaw0_rad, 0.1};
+  const Initialization init = initialize_navigation(LocalNedFrame(d.origin), d.imu, gnss, Mounting{}, h,
+                                                    InitOptions{}, EkfOptions{});
+  ASSERT_TRUE(init.ok) << init.reason;
+  ASSERT_TRUE(init.in_motion);
+  EXPECT_NE(init.note.find("no in-motion alignment"), std::string::npos) << init.note;
+  const double expected = std::sqrt(2.0 * sigma.squaredNorm() / 3.0);  // per axis, dt = 1 s
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::sqrt(init.P0(V_ID + i, V_ID + i)), expected, 1e-9);
+  // exact fixes give the exact speed (10 m/s forward)
+  EXPECT_NEAR(init.x0.v_n_mps.head<2>().norm(), 10.0, 0.05);
+}
+
 TEST(Initialization, FailsCleanlyWithoutGnss) {
   test::DriveProfile prof;
   prof.total_s = 3.0;
