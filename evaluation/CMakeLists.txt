@@ -8,6 +8,7 @@ add_library(winta_evaluation STATIC
   divergence.cpp
   heading_observations.cpp
   odometry_drift.cpp
+  fix_reference_metrics.cpp
   run_evaluation.cpp
   statistics.cpp
   wilcoxon.cpp

@@ -6,10 +6,11 @@
 #include <vector>
 
 #include "core/gnss_sample.h"
+#include "core/time_window.h"
 
 namespace winta::eval {
 
-using TimeWindow = std::pair<double, double>;  // [start, end] [s]
+using TimeWindow = winta::TimeWindow;  // [start, end] [s]
 
 struct GnssOutageOptions {
   double rate_hz = 1.0;                        // [Hz] nominal solution rate (default 1)

@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "core/gnss_sample.h"
+#include "core/time_window.h"
 
 namespace winta::sim {
 
-struct GnssOutage {
-  double start_s = 0.0;     // receiver time the outage starts [s]
-  double duration_s = 0.0;  // length [s]; no solution (NONE) inside [start, start + duration)
-};
+// Receiver time the outage starts and its length [s]; no solution (NONE) inside
+// [start, start + duration).
+using GnssOutage = ScheduledOutage;
 
 // Error process of one solution state.
 struct GnssStateError {

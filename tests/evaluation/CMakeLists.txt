@@ -2,6 +2,7 @@
 # samplers and Sobol indices vs analytic results, run records and summaries.
 winta_add_gtest(NAME winta_eval_metrics_test LABEL unit
   SOURCES metrics_test.cpp gnss_outages_test.cpp odometry_drift_test.cpp divergence_test.cpp
+          fix_reference_metrics_test.cpp
   LIBS winta_evaluation)
 winta_add_gtest(NAME winta_eval_statistics_test LABEL unit
   SOURCES statistics_test.cpp wilcoxon_test.cpp chi_square_test.cpp samplers_test.cpp

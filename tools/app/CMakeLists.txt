@@ -9,6 +9,11 @@ add_library(winta_app STATIC
   scenario_bindings.cpp
   monte_carlo.cpp
   world_assets.cpp
+  sensor_streams.cpp
+  simulate_streams.cpp
+  load_streams.cpp
+  method_runs.cpp
+  evaluate_methods.cpp
   run_pipeline.cpp
   run_outputs.cpp
   output_dir.cpp

@@ -118,4 +118,14 @@ class Binder {
   std::vector<std::string> claimed_;
 };
 
+// The JSON a value writes to (Binder write mode): what the resolved files are made of. `bind`
+// takes (Binder&, T&); the value is a copy because binding takes it by reference.
+template <class T, class BindFn>
+nlohmann::json bound_json(T value, BindFn bind) {
+  nlohmann::json out = nlohmann::json::object();
+  Binder b(Binder::Mode::Write, out, "", nullptr);
+  bind(b, value);
+  return out;
+}
+
 }  // namespace winta::app

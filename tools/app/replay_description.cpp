@@ -54,7 +54,7 @@ void bind_heading(Binder& b, ReplayHeading& h) {
   b.field("course_min_speed_mps", h.course_min_speed_mps, kPos, "course used above this speed [m/s]");
 }
 
-void bind_outage(Binder& b, ReplayOutage& o) {
+void bind_outage(Binder& b, ScheduledOutage& o) {
   b.field("start_s", o.start_s, kNonNeg, "outage start, seconds from the first GNSS epoch [s]");
   b.field("duration_s", o.duration_s, kPos, "outage length [s]");
 }
@@ -93,7 +93,7 @@ void bind_replay(Binder& b, ReplayDescription& d) {
   b.field("origin_h_m", d.origin_h_m, between(-1000.0, 10000.0), "ellipsoidal height of the origin [m]");
   b.object("mounting", d, bind_mounting, "lever arms and LiDAR rotation");
   b.object("initial_heading", d.initial_heading, bind_heading, "initial yaw of every fused method");
-  b.object("gnss", d.outages, [](Binder& gb, std::vector<ReplayOutage>& o) {
+  b.object("gnss", d.outages, [](Binder& gb, std::vector<ScheduledOutage>& o) {
     gb.array("outages", o, bind_outage, 0, "simulated GNSS outages [{start_s, duration_s}] from the first GNSS epoch");
   }, "GNSS stream edits");
   bind_estimator_section(b, d.estimator);
@@ -183,12 +183,6 @@ ReplayDescription load_replay_description(const std::string& path, const std::ve
   return parse_replay_description(load_scenario_document(path, overrides));
 }
 
-json replay_to_json(const ReplayDescription& d_in) {
-  ReplayDescription d = d_in;
-  json out = json::object();
-  Binder b(Binder::Mode::Write, out, "", nullptr);
-  bind_replay(b, d);
-  return out;
-}
+json replay_to_json(const ReplayDescription& d) { return bound_json(d, bind_replay); }
 
 }  // namespace winta::app

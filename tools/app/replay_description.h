@@ -14,13 +14,9 @@
 #include "app/scenario.h"
 #include "app/scenario_document.h"
 #include "core/mounting.h"
+#include "core/time_window.h"
 
 namespace winta::app {
-
-struct ReplayOutage {
-  double start_s = 0.0;     // seconds from the first GNSS epoch of the log [s]
-  double duration_s = 0.0;  // [s]
-};
 
 struct ReplaySource {
   // "rtklibexplorer": raw IMU CSV + .tag + receiver .pos (io/rtklibexplorer_log.h);
@@ -90,7 +86,7 @@ struct ReplayDescription {
   // q_b_lidar = diag(1, -1, -1) * R(roll, pitch, yaw). Default 0 (x forward, z up).
   Eigen::Vector3d lidar_rpy_deg = Eigen::Vector3d::Zero();
   ReplayHeading initial_heading;
-  std::vector<ReplayOutage> outages;  // simulated GNSS outages (epochs withheld, used as reference)
+  std::vector<ScheduledOutage> outages;  // simulated GNSS outages, from the first GNSS epoch (epochs withheld, used as reference)
   EstimatorSection estimator;        // same keys as a scenario's `estimator`
   ReplayEvaluation evaluation;
 };

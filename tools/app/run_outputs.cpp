@@ -4,20 +4,17 @@
 #include <cstdio>
 #include <sstream>
 
-#include "evaluation/run_record.h"
 #include "io/atomic_file.h"
 #include "io/tum.h"
 
 namespace winta::app {
 using nlohmann::json;
 
-namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-}  // namespace
 
-std::string events_jsonl(const RunResult& run) {
+std::string events_jsonl(const std::vector<MethodRun>& methods) {
   std::ostringstream ev;
-  for (const auto& m : run.methods) {
+  for (const auto& m : methods) {
     for (const auto& e : m.result.events) {
       json j = {{"t_s", e.t_s}, {"method", e.method.empty() ? m.name : e.method}, {"kind", e.kind}};
       json values = json::object();
@@ -28,6 +25,22 @@ std::string events_jsonl(const RunResult& run) {
     }
   }
   return ev.str();
+}
+
+std::string gnss_jsonl(const std::vector<GnssSample>& epochs, const std::vector<TimeWindow>* withheld_windows) {
+  std::ostringstream gn;
+  for (const auto& g : epochs) {
+    json j = {{"t_s", g.t_s}, {"n_m", g.p_n_m.x()}, {"e_m", g.p_n_m.y()}, {"d_m", g.p_n_m.z()},
+              {"sigma_ned_m", {g.sigma_ned_m.x(), g.sigma_ned_m.y(), g.sigma_ned_m.z()}},
+              {"status", std::string(to_string(g.status))}, {"num_sats", g.num_sats}};
+    if (withheld_windows) {
+      bool withheld = false;
+      for (const auto& [a, b] : *withheld_windows) withheld = withheld || (g.t_s >= a && g.t_s < b);
+      j["withheld"] = withheld;
+    }
+    gn << j.dump() << "\n";
+  }
+  return gn.str();
 }
 
 Trajectory truth_as_trajectory(const TruthTrajectory& truth, double rate_hz) {
@@ -65,6 +78,7 @@ Trajectory lio_as_trajectory(const std::vector<OdometrySample>& lio) {
 }
 
 namespace {
+
 // Per-scan health of the LIO: what the TUM file cannot carry.
 std::string lio_health_csv(const std::vector<OdometrySample>& lio) {
   std::ostringstream os;
@@ -80,78 +94,81 @@ std::string lio_health_csv(const std::vector<OdometrySample>& lio) {
   }
   return os.str();
 }
+
+json truth_metrics_json(const MethodRun& m) {
+  json mm = json::object();
+  for (const auto& [k, v] : m.metrics.values) mm[k] = number_or_null(v);
+  mm["failed"] = m.metrics.failed ? 1 : 0;
+  if (m.metrics.failed) mm["failure_reason"] = m.metrics.failure_reason;
+  return mm;
+}
+
+json fix_metrics_json(const MethodRun& m) {
+  const eval::FixReferenceMetrics& f = m.fix_metrics;
+  json mm = json::object();
+  mm["outage_reference_epochs"] = f.outage_reference_epochs;
+  mm["outage_reference_missing"] = f.outage_reference_missing;
+  mm["outage_max_drift_m"] = number_or_null(f.outage_max_drift_m);
+  mm["outage_rms_drift_m"] = number_or_null(f.outage_rms_drift_m);
+  mm["outage_max_drift_horizontal_m"] = number_or_null(f.outage_max_drift_horizontal_m);
+  mm["outage_rms_drift_horizontal_m"] = number_or_null(f.outage_rms_drift_horizontal_m);
+  for (std::size_t k = 0; k < f.outage_max_drift_per_window_m.size(); ++k)
+    mm["outage_" + std::to_string(k) + "_max_drift_m"] = number_or_null(f.outage_max_drift_per_window_m[k]);
+  mm["gnss_residual_rms_m"] = number_or_null(f.gnss_residual_rms_m);
+  mm["heading_vs_course_rms_deg"] = number_or_null(f.heading_vs_course_rms_deg);
+  mm["heading_vs_course_median_deg"] = number_or_null(f.heading_vs_course_median_deg);
+  mm["heading_vs_course_median_abs_deg"] = number_or_null(f.heading_vs_course_median_abs_deg);
+  mm["heading_vs_course_count"] = f.heading_vs_course_count;
+  if (f.has_truth) {
+    mm["truth_position_rms_m"] = number_or_null(f.truth_position_rms_m);
+    mm["truth_yaw_rms_deg"] = number_or_null(f.truth_yaw_rms_deg);
+  }
+  mm["applicable"] = 1;
+  mm["failed"] = m.result.failed ? 1 : 0;
+  if (m.result.failed) mm["failure_reason"] = m.result.failure_reason;
+  return mm;
+}
+
+void write_lio(const std::string& dir, const SensorStreams& streams) {
+  if (streams.odometry == OdometrySource::Simulated && !streams.lio.empty()) {
+    io::TumWriteOptions tum;
+    tum.with_covariance = true;
+    io::write_tum(dir + "/lio.tum", lio_as_trajectory(streams.lio), tum);
+    io::write_file_atomic(dir + "/lio.csv", lio_health_csv(streams.lio));
+  } else if (streams.odometry == OdometrySource::Pcd) {
+    // body b in the LIO's level frame l, replay time; pose columns only
+    io::write_tum(dir + "/lio.tum", lio_as_trajectory(streams.lio));
+  }
+}
+
 }  // namespace
 
-void write_resolved_scenario(const std::string& dir, const Scenario& scenario) {
-  io::write_file_atomic(dir + "/scenario.resolved.json", scenario_to_json(scenario).dump(2) + "\n");
+json methods_json(const Reference& reference, const std::vector<MethodRun>& methods) {
+  json out = json::object();
+  for (const auto& m : methods) {
+    if (!m.applicable) out[m.name] = {{"applicable", 0}, {"note", m.note}};
+    else out[m.name] = reference.kind == ReferenceKind::Truth ? truth_metrics_json(m) : fix_metrics_json(m);
+  }
+  return out;
 }
 
-void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& run) {
+void write_outputs(const std::string& dir, const RunOutputs& out) {
   io::TumWriteOptions tum;
   tum.with_covariance = true;
-  for (const auto& m : run.methods) io::write_tum(dir + "/" + m.name + ".tum", m.result.trajectory, tum);
-  io::write_tum(dir + "/truth.tum", truth_as_trajectory(run.drive.truth, 50.0));
-  if (!run.lio.empty()) {
-    io::write_tum(dir + "/lio.tum", lio_as_trajectory(run.lio), tum);
-    io::write_file_atomic(dir + "/lio.csv", lio_health_csv(run.lio));
-  }
+  for (const auto& m : out.methods)
+    if (m.applicable) io::write_tum(dir + "/" + m.name + ".tum", m.result.trajectory, tum);
+  const bool truth_reference = out.reference.kind == ReferenceKind::Truth;
+  if (truth_reference) io::write_tum(dir + "/truth.tum", truth_as_trajectory(out.reference.truth, 50.0));
+  write_lio(dir, out.streams);
 
-  json metrics = json::object();
-  metrics["seed"] = run.seed;
-  metrics["status"] = run.failed ? "failed" : "ok";
-  metrics["reason"] = run.failure_reason;
-  metrics["scenario"] = scenario.name;
-  metrics["run"] = {{"distance_m", run.drive.distance_m},
-                    {"motion_onset_s", run.drive.motion_onset_s},
-                    {"cross_track_max_m", run.drive.cross_track_max_m},
-                    {"gnss_epochs", run.gnss.size()},
-                    {"lio_outputs", run.lio.size()},
-                    {"lidar_points", run.lidar_points},
-                    {"initial_heading_error_deg", number_or_null(run.heading_prior_error_deg)}};
-  json outages = json::array();
-  for (const auto& [a, b] : run.eval_context.gnss_outages_s) outages.push_back({number_or_null(a), number_or_null(b)});
-  metrics["run"]["gnss_outages_s"] = outages;
-  json methods = json::object();
-  for (const auto& m : run.methods) {
-    json mm = json::object();
-    for (const auto& [k, v] : m.metrics.values) mm[k] = number_or_null(v);
-    mm["failed"] = m.metrics.failed ? 1 : 0;
-    if (m.metrics.failed) mm["failure_reason"] = m.metrics.failure_reason;
-    methods[m.name] = mm;
-  }
-  metrics["methods"] = methods;
+  json metrics = out.header;
+  metrics["methods"] = methods_json(out.reference, out.methods);
   io::write_file_atomic(dir + "/metrics.json", metrics.dump(2) + "\n");
-
-  io::write_file_atomic(dir + "/events.jsonl", events_jsonl(run));
-
-  std::ostringstream gn;
-  for (const auto& g : run.gnss)
-    gn << json{{"t_s", g.t_s}, {"n_m", g.p_n_m.x()}, {"e_m", g.p_n_m.y()}, {"d_m", g.p_n_m.z()},
-               {"sigma_ned_m", {g.sigma_ned_m.x(), g.sigma_ned_m.y(), g.sigma_ned_m.z()}},
-               {"status", std::string(to_string(g.status))}, {"num_sats", g.num_sats}}
-              .dump()
-       << "\n";
-  io::write_file_atomic(dir + "/gnss.jsonl", gn.str());
-  write_resolved_scenario(dir, scenario);
-}
-
-void print_run_table(std::ostream& os, const RunResult& run) {
-  const char* cols[] = {"heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg", "recovery_heading_rmse_deg",
-                        "convergence_time_s"};
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-21s %12s %12s %12s %12s %12s  %s\n", "method", "heading[deg]", "pos[m]",
-                "startup[deg]", "recov[deg]", "conv0.1[s]", "status");
-  os << buf;
-  for (const auto& m : run.methods) {
-    os << (std::snprintf(buf, sizeof buf, "%-21s", m.name.c_str()), buf);
-    for (const char* c : cols) {
-      const auto it = m.metrics.values.find(c);
-      if (it == m.metrics.values.end()) std::snprintf(buf, sizeof buf, " %12s", "-");
-      else std::snprintf(buf, sizeof buf, " %12.4f", it->second);
-      os << buf;
-    }
-    os << "  " << (m.metrics.failed ? "FAILED: " + m.metrics.failure_reason : "ok") << "\n";
-  }
+  io::write_file_atomic(dir + "/events.jsonl", events_jsonl(out.methods));
+  // a replay lists every epoch of the log, the withheld ones marked
+  io::write_file_atomic(dir + "/gnss.jsonl", truth_reference ? gnss_jsonl(out.streams.gnss, nullptr)
+                                                             : gnss_jsonl(out.reference.all_gnss, &out.reference.gnss_outages_s));
+  io::write_file_atomic(dir + "/" + out.resolved_file, out.resolved.dump(2) + "\n");
 }
 
 }  // namespace winta::app

@@ -172,13 +172,7 @@ Scenario load_scenario(const std::string& path, const std::vector<SetOverride>& 
   return parse_scenario(load_scenario_document(path, overrides));
 }
 
-json scenario_to_json(const Scenario& s_in) {
-  Scenario s = s_in;
-  json out = json::object();
-  Binder b(Binder::Mode::Write, out, "", nullptr);
-  bind_scenario(b, s);
-  return out;
-}
+json scenario_to_json(const Scenario& s) { return bound_json(s, bind_scenario); }
 
 std::vector<KeyDoc> scenario_key_reference() {
   Scenario s;

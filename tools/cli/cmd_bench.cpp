@@ -30,14 +30,14 @@ json bench_sim(const app::Scenario& s) {
   const auto t0 = Clock::now();
   const app::RunResult r = app::execute_run(s, *world, s.seed, opt);
   const double total = since(t0);
-  const double steps = static_cast<double>(r.drive.truth.samples.size());
+  const double steps = static_cast<double>(r.sim.drive.truth.samples.size());
   return {{"scenario", s.name},
           {"simulated_s", s.duration_s},
-          {"drive_s", r.times.drive_s},
-          {"imu_s", r.times.imu_s},
-          {"gnss_s", r.times.gnss_s},
+          {"drive_s", r.sim.times.drive_s},
+          {"imu_s", r.sim.times.imu_s},
+          {"gnss_s", r.sim.times.gnss_s},
           {"total_s", total},
-          {"us_per_physics_step", 1e6 * r.times.drive_s / steps},
+          {"us_per_physics_step", 1e6 * r.sim.times.drive_s / steps},
           {"real_time_factor", s.duration_s / total},
           {"target_total_s_per_60s", 1.0},
           {"total_s_per_60s", total * 60.0 / s.duration_s}};
@@ -87,7 +87,7 @@ json bench_lio(const app::Scenario& s) {
   app::RunOptions opt;
   opt.run_estimators = false;
   const app::RunResult r = app::execute_run(s, *world, s.seed, opt);
-  const auto& t = r.lio_timings;
+  const auto& t = r.sim.lio_timings;
   const double scans = static_cast<double>(std::max<std::uint64_t>(1, t.scans));
   return {{"scenario", s.name},
           {"lidar_model", sim::lidar_model_name(s.lidar.model)},
@@ -103,9 +103,9 @@ json bench_lio(const app::Scenario& s) {
            {{"propagate", 1e3 * t.propagate_s / scans}, {"deskew", 1e3 * t.deskew_s / scans},
             {"downsample", 1e3 * t.downsample_s / scans}, {"correspondences", 1e3 * t.correspondences_s / scans},
             {"solve", 1e3 * t.solve_s / scans}, {"map_update", 1e3 * t.map_update_s / scans}}},
-          {"lidar_generation_ms_per_scan", 1e3 * r.times.lidar_s / scans},
+          {"lidar_generation_ms_per_scan", 1e3 * r.sim.times.lidar_s / scans},
           {"target_ms_per_scan", 1.5},
-          {"drift", drift_json(eval::odometry_drift(r.drive.truth, r.lio))}};
+          {"drift", drift_json(eval::odometry_drift(r.sim.drive.truth, r.sim.streams.lio))}};
 }
 
 json bench_mc(const app::Scenario& s, int runs_per_arm) {
@@ -119,7 +119,7 @@ json bench_mc(const app::Scenario& s, int runs_per_arm) {
   floor_opt.run_estimators = false;
   t0 = Clock::now();
   app::execute_run(s, *world, derive_run_seed(1, 0), floor_opt);
-  const double physics_floor_s = full.times.drive_s;
+  const double physics_floor_s = full.sim.times.drive_s;
   const double sim_only_s = since(t0);
   // Throughput with 1 and 2 threads over the same runs.
   auto batch = [&](int threads) {
@@ -137,9 +137,9 @@ json bench_mc(const app::Scenario& s, int runs_per_arm) {
           {"sim_without_lidar_s", sim_only_s},
           {"ratio_to_physics_floor", full_s / physics_floor_s},
           {"real_time_factor", s.duration_s / full_s},
-          {"stage_s", {{"drive", full.times.drive_s}, {"imu", full.times.imu_s}, {"gnss", full.times.gnss_s},
-                       {"lidar", full.times.lidar_s}, {"lio", full.times.lio_s}, {"methods", full.times.methods_s},
-                       {"metrics", full.times.metrics_s}}},
+          {"stage_s", {{"drive", full.sim.times.drive_s}, {"imu", full.sim.times.imu_s}, {"gnss", full.sim.times.gnss_s},
+                       {"lidar", full.sim.times.lidar_s}, {"lio", full.sim.times.lio_s}, {"methods", full.sim.times.methods_s},
+                       {"metrics", full.sim.times.metrics_s}}},
           {"runs_per_arm", runs_per_arm},
           {"one_thread_s", t1},
           {"two_threads_s", t2},

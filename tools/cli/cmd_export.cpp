@@ -71,17 +71,17 @@ void add_export_command(CLI::App& app, Action& action) {
       }
       const LocalNedFrame frame(s.origin.geodetic());
       const double t0_gps_s = a->gps_week * 604800.0 + a->gps_sow_s;
-      io::write_kfgins_imu(a->out + "/imu.txt", r.imu, a->gps_sow_s);
-      io::write_kfgins_gnss(a->out + "/gnss.txt", r.gnss, a->gps_sow_s);
+      io::write_kfgins_imu(a->out + "/imu.txt", r.sim.streams.imu, a->gps_sow_s);
+      io::write_kfgins_gnss(a->out + "/gnss.txt", r.sim.streams.gnss, a->gps_sow_s);
       io::RtklibPosWriteOptions pos;
       pos.t0_gps_s = t0_gps_s;
-      io::write_rtklib_pos(a->out + "/gnss.pos", r.gnss, pos);
-      io::write_kfgins_nav(a->out + "/truth.nav", r.drive.truth, frame, t0_gps_s);
+      io::write_rtklib_pos(a->out + "/gnss.pos", r.sim.streams.gnss, pos);
+      io::write_kfgins_nav(a->out + "/truth.nav", r.sim.drive.truth, frame, t0_gps_s);
       io::TumWriteOptions tum;
       tum.t0_s = a->gps_sow_s;
-      io::write_tum(a->out + "/truth.tum", app::truth_as_trajectory(r.drive.truth, 100.0), tum);
+      io::write_tum(a->out + "/truth.tum", app::truth_as_trajectory(r.sim.drive.truth, 100.0), tum);
       app::write_resolved_scenario(a->out, s);
-      std::cout << "exported " << r.imu.size() << " IMU samples, " << r.gnss.size() << " GNSS epochs"
+      std::cout << "exported " << r.sim.streams.imu.size() << " IMU samples, " << r.sim.streams.gnss.size() << " GNSS epochs"
                 << (opt.run_lidar ? ", LiDAR scans in lidar/" : "") << " to " << a->out << "\n";
       return 0;
     };

@@ -122,9 +122,9 @@ int run_mc(const McArgs& a) {
         t.method = m.name;
         trajs.push_back(std::move(t));
       }
-      eval::write_run_series(a.out + "/series/" + std::to_string(index), r.drive.truth, trajs, r.gnss, r.eval_context);
+      eval::write_run_series(a.out + "/series/" + std::to_string(index), r.sim.drive.truth, trajs, r.sim.streams.gnss, r.eval_context);
       // WinTA-GIL's decisions of the run, for the report's timeline
-      io::write_file_atomic(a.out + "/series/" + std::to_string(index) + "/events.jsonl", app::events_jsonl(r));
+      io::write_file_atomic(a.out + "/series/" + std::to_string(index) + "/events.jsonl", app::events_jsonl(r.methods));
     }
     return eval::to_json(app::to_run_record(r, index));
   });

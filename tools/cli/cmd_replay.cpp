@@ -24,14 +24,15 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->callback([&action, a] {
     action = [a] {
       const app::ReplayDescription d = app::load_replay_description(a->description, parse_sets(a->sets));
-      app::ReplayData data = app::load_replay_data(d);  // bad files fail before --out is created
+      app::LoadedStreams in = app::load_streams(d);  // bad files fail before --out is created
       app::prepare_output_dir(a->out, a->force ? app::OutDirMode::Force : app::OutDirMode::Fresh);
-      const app::ReplayResult r = app::execute_replay(d, std::move(data));
+      const app::ReplayResult r = app::execute_replay(d, std::move(in));
       app::write_replay_outputs(a->out, d, r);
-      std::cout << "replay " << d.name << ": " << r.data.imu.size() << " IMU samples, " << r.data.gnss.size()
-                << " GNSS epochs (" << r.gnss_used.size() << " used, " << r.reference.size()
-                << " held back as reference), " << r.data.lio.size() << " LIO samples\n"
-                << "initial heading " << r.heading.yaw_rad * 57.29577951308232 << " deg: " << r.heading_note << "\n";
+      const app::SensorStreams& s = r.input.streams;
+      std::cout << "replay " << d.name << ": " << s.imu.size() << " IMU samples, " << r.input.reference.all_gnss.size()
+                << " GNSS epochs (" << s.gnss.size() << " used, " << r.input.reference.held_back.size()
+                << " held back as reference), " << s.lio.size() << " LIO samples\n"
+                << "initial heading " << s.heading_prior.yaw_rad * 57.29577951308232 << " deg: " << s.heading_note << "\n";
       app::print_replay_table(std::cout, r);
       std::cout << "results: " << a->out << "\n";
       bool any_failed = false;

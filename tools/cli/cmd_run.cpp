@@ -39,8 +39,8 @@ void add_run_command(CLI::App& app, Action& action) {
       const auto world = app::build_world_assets(s);
       const app::RunResult r = app::execute_run(s, *world, seed);
       app::write_run_outputs(a->out, s, r);
-      std::cout << "scenario " << s.name << ", seed " << seed << ", " << r.drive.distance_m << " m driven, "
-                << r.gnss.size() << " GNSS epochs, " << r.lio.size() << " LIO outputs\n";
+      std::cout << "scenario " << s.name << ", seed " << seed << ", " << r.sim.drive.distance_m << " m driven, "
+                << r.sim.streams.gnss.size() << " GNSS epochs, " << r.sim.streams.lio.size() << " LIO outputs\n";
       if (r.failed) {
         std::cerr << "winta: run failed: " << r.failure_reason << "\n";
         return 1;

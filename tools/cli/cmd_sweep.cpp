@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "app/output_dir.h"
-#include "app/run_outputs.h"
+#include "app/run_pipeline.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
 #include "cli/commands.h"

@@ -42,16 +42,16 @@ RunOptions sensors_only(bool lidar) {
 // constant frame offset, Rz_b(e) a turn by e about the body's down axis; sign from
 // R_b_L E R_b_L^T = Rz_b(-e) for an up axis = -z_b), so theta_att - theta_pos = e.
 double heading_minus_course_deg(const RunResult& r) {
-  const TruthSample t0 = r.drive.truth.interpolate(r.lio.front().t_s);
+  const TruthSample t0 = r.sim.drive.truth.interpolate(r.sim.streams.lio.front().t_s);
   double cross = 0, dot = 0, att = 0;
-  for (const OdometrySample& o : r.lio) {
-    const TruthSample t = r.drive.truth.interpolate(o.t_s);
-    const Eigen::Vector2d a = (t.p_n_m - t0.p_n_m).head<2>(), b = (o.p_l_m - r.lio.front().p_l_m).head<2>();
+  for (const OdometrySample& o : r.sim.streams.lio) {
+    const TruthSample t = r.sim.drive.truth.interpolate(o.t_s);
+    const Eigen::Vector2d a = (t.p_n_m - t0.p_n_m).head<2>(), b = (o.p_l_m - r.sim.streams.lio.front().p_l_m).head<2>();
     cross += a.x() * b.y() - a.y() * b.x();
     dot += a.dot(b);
     att += wrap_pi(yaw_from_quat(o.q_l_b) - yaw_from_quat(t.q_n_b));
   }
-  const double theta_pos = std::atan2(cross, dot), theta_att = att / static_cast<double>(r.lio.size());
+  const double theta_pos = std::atan2(cross, dot), theta_att = att / static_cast<double>(r.sim.streams.lio.size());
   return wrap_pi(theta_att - theta_pos) * kRadToDeg;
 }
 
@@ -63,16 +63,16 @@ TEST(Realism, LidarYawErrorTurnsTheLioHeadingAgainstItsTrajectory) {
   const RunResult b = execute_run(planted, *world, ideal.seed, sensors_only(true));
   ASSERT_FALSE(a.failed) << a.failure_reason;
   ASSERT_FALSE(b.failed) << b.failure_reason;
-  ASSERT_GT(a.lio.size(), 100u);
-  ASSERT_EQ(a.lio.size(), b.lio.size());
+  ASSERT_GT(a.sim.streams.lio.size(), 100u);
+  ASSERT_EQ(a.sim.streams.lio.size(), b.sim.streams.lio.size());
   const double misfit_ideal = heading_minus_course_deg(a), misfit_planted = heading_minus_course_deg(b);
   std::printf("LIO heading minus course: %.3f deg with the true mounting, %.3f deg with a 2 deg LiDAR yaw error\n",
               misfit_ideal, misfit_planted);
   EXPECT_LT(std::fabs(misfit_ideal), 0.2);
   EXPECT_NEAR(misfit_planted - misfit_ideal, 2.0, 0.3);
   // the simulator kept the true mounting: the sensor streams are the same
-  ASSERT_EQ(a.gnss.size(), b.gnss.size());
-  EXPECT_EQ(a.gnss.back().p_n_m, b.gnss.back().p_n_m);
+  ASSERT_EQ(a.sim.streams.gnss.size(), b.sim.streams.gnss.size());
+  EXPECT_EQ(a.sim.streams.gnss.back().p_n_m, b.sim.streams.gnss.back().p_n_m);
 }
 
 TEST(Realism, StreamsCarryThePlantedStampsAndTheNominalMounting) {
@@ -85,23 +85,23 @@ TEST(Realism, StreamsCarryThePlantedStampsAndTheNominalMounting) {
   const RunResult b = execute_run(planted, *world, 3, sensors_only(false));
   ASSERT_FALSE(a.failed || b.failed);
   // off: the estimator's mounting is the simulator's, bit for bit
-  EXPECT_EQ(std::memcmp(a.nominal_mounting.p_b_antenna_m.data(), a.drive.mounting.p_b_antenna_m.data(), 24), 0);
-  EXPECT_EQ(std::memcmp(a.nominal_mounting.q_b_lidar.coeffs().data(), a.drive.mounting.q_b_lidar.coeffs().data(), 32), 0);
+  EXPECT_EQ(std::memcmp(a.sim.streams.mounting.p_b_antenna_m.data(), a.sim.drive.mounting.p_b_antenna_m.data(), 24), 0);
+  EXPECT_EQ(std::memcmp(a.sim.streams.mounting.q_b_lidar.coeffs().data(), a.sim.drive.mounting.q_b_lidar.coeffs().data(), 32), 0);
   // on: the antenna is believed 5 cm further forward (robot: IMU axes = vehicle axes)
-  EXPECT_LT((b.nominal_mounting.p_b_antenna_m - b.drive.mounting.p_b_antenna_m - Eigen::Vector3d(0.05, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((b.sim.streams.mounting.p_b_antenna_m - b.sim.drive.mounting.p_b_antenna_m - Eigen::Vector3d(0.05, 0, 0)).norm(), 1e-12);
   // GNSS stamped at arrival: late by exactly the latency, positions those of the measurement time
-  ASSERT_GE(a.gnss.size(), b.gnss.size());
-  ASSERT_GT(b.gnss.size(), 10u);
-  for (std::size_t i = 0; i < b.gnss.size(); ++i) {
-    EXPECT_EQ(b.gnss[i].t_s, a.gnss[i].t_s + 0.1);
-    EXPECT_EQ(b.gnss[i].p_n_m, a.gnss[i].p_n_m);
+  ASSERT_GE(a.sim.streams.gnss.size(), b.sim.streams.gnss.size());
+  ASSERT_GT(b.sim.streams.gnss.size(), 10u);
+  for (std::size_t i = 0; i < b.sim.streams.gnss.size(); ++i) {
+    EXPECT_EQ(b.sim.streams.gnss[i].t_s, a.sim.streams.gnss[i].t_s + 0.1);
+    EXPECT_EQ(b.sim.streams.gnss[i].p_n_m, a.sim.streams.gnss[i].p_n_m);
   }
   // IMU: same increments, jittered stamps
-  ASSERT_EQ(a.imu.size(), b.imu.size());
+  ASSERT_EQ(a.sim.streams.imu.size(), b.sim.streams.imu.size());
   double worst = 0;
-  for (std::size_t i = 0; i < a.imu.size(); ++i) {
-    EXPECT_EQ(a.imu[i].dtheta_b_rad, b.imu[i].dtheta_b_rad);
-    worst = std::max(worst, std::fabs(b.imu[i].t_s - a.imu[i].t_s));
+  for (std::size_t i = 0; i < a.sim.streams.imu.size(); ++i) {
+    EXPECT_EQ(a.sim.streams.imu[i].dtheta_b_rad, b.sim.streams.imu[i].dtheta_b_rad);
+    worst = std::max(worst, std::fabs(b.sim.streams.imu[i].t_s - a.sim.streams.imu[i].t_s));
   }
   EXPECT_GT(worst, 1e-4);
   EXPECT_LT(worst, 0.45 / planted.imu.rate_hz + 1e-12);
@@ -114,22 +114,22 @@ TEST(Realism, LidarOffsetMovesTheLioStampsByExactlyTheOffset) {
   const RunResult a = execute_run(ideal, *world, 5, sensors_only(true));
   const RunResult b = execute_run(planted, *world, 5, sensors_only(true));
   ASSERT_FALSE(a.failed || b.failed);
-  ASSERT_GT(b.lio.size(), 50u);
+  ASSERT_GT(b.sim.streams.lio.size(), 50u);
   // the first sweep (IMU time 0) would be stamped -0.01 s, before the log, and is left out; the LIO
   // outputs only after its static start, so every output has its counterpart 10 ms earlier
-  ASSERT_EQ(b.lio.size(), a.lio.size());
-  for (std::size_t i = 0; i < b.lio.size(); ++i) EXPECT_NEAR(b.lio[i].t_s, a.lio[i].t_s - 0.01, 1e-12);
+  ASSERT_EQ(b.sim.streams.lio.size(), a.sim.streams.lio.size());
+  for (std::size_t i = 0; i < b.sim.streams.lio.size(); ++i) EXPECT_NEAR(b.sim.streams.lio[i].t_s, a.sim.streams.lio[i].t_s - 0.01, 1e-12);
   // ... and the same pose: the sweep of true time t, under the stamp t - 10 ms. Against the truth
   // at its stamp it is therefore off by v * 10 ms along the path (both LIO frames are the body at
   // the same true time, their first output, so their positions compare directly).
   double pose_diff2 = 0, v_dt2 = 0;
-  for (std::size_t i = 0; i < b.lio.size(); ++i) {
-    pose_diff2 += (b.lio[i].p_l_m - a.lio[i].p_l_m).squaredNorm();
-    const TruthSample at_stamp = b.drive.truth.interpolate(b.lio[i].t_s), at_true = b.drive.truth.interpolate(a.lio[i].t_s);
+  for (std::size_t i = 0; i < b.sim.streams.lio.size(); ++i) {
+    pose_diff2 += (b.sim.streams.lio[i].p_l_m - a.sim.streams.lio[i].p_l_m).squaredNorm();
+    const TruthSample at_stamp = b.sim.drive.truth.interpolate(b.sim.streams.lio[i].t_s), at_true = b.sim.drive.truth.interpolate(a.sim.streams.lio[i].t_s);
     v_dt2 += (at_true.p_n_m - at_stamp.p_n_m).squaredNorm();
     EXPECT_NEAR((at_true.p_n_m - at_stamp.p_n_m).norm(), at_true.v_n_mps.norm() * 0.01, 2e-4);
   }
-  const double n = static_cast<double>(b.lio.size());
+  const double n = static_cast<double>(b.sim.streams.lio.size());
   std::printf("LiDAR clock 10 ms early: LIO poses differ by %.2f mm RMS from the ideal LIO's, v * 10 ms is %.2f mm RMS\n",
               1e3 * std::sqrt(pose_diff2 / n), 1e3 * std::sqrt(v_dt2 / n));
   // closer to the pose of the true time than to that of the stamp (which would differ by v * dt);

@@ -86,15 +86,14 @@ TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
                           "real log not present (" << d.source.imu << "): ../shared/data/real is not available here");
   d.estimator.methods = {"gnss_only", "gnss_ins", "baseline"};
   const ReplayResult r = execute_replay(d);
-  EXPECT_GT(r.data.imu.size(), 50000u);
-  EXPECT_EQ(r.data.gnss.size(), 2197u);
-  EXPECT_EQ(r.reference.size(), 120u);  // 30 s at 4 Hz, all fixed there
+  EXPECT_GT(r.input.streams.imu.size(), 50000u);
+  EXPECT_EQ(r.input.reference.all_gnss.size(), 2197u);
+  EXPECT_EQ(r.input.reference.held_back.size(), 120u);  // 30 s at 4 Hz, all fixed there
   ASSERT_EQ(r.methods.size(), 3u);
-  const ReplayMethod* ins = nullptr;
+  const MethodRun* ins = nullptr;
   for (const auto& m : r.methods) {
     if (m.name == "baseline") {
       EXPECT_FALSE(m.applicable);  // no LiDAR in this log: reported, not faked
-      EXPECT_EQ(m.metrics["applicable"], 0);
       continue;
     }
     ASSERT_TRUE(m.applicable);
@@ -106,17 +105,17 @@ TEST(ReplayRealCar, GnssInsThirtySecondOutageAndHeadingAgreement) {
     if (m.name == "gnss_ins") ins = &m;
   }
   ASSERT_NE(ins, nullptr);
-  const double drift = ins->metrics["outage_max_drift_m"].get<double>();
-  const double rms = ins->metrics["outage_rms_drift_m"].get<double>();
-  const double hdg = ins->metrics["heading_vs_course_rms_deg"].get<double>();
+  const double drift = ins->fix_metrics.outage_max_drift_m;
+  const double rms = ins->fix_metrics.outage_rms_drift_m;
+  const double hdg = ins->fix_metrics.heading_vs_course_rms_deg;
   std::cout << "gnss_ins: outage max drift " << drift << " m, rms " << rms << " m; heading vs course rms " << hdg
-            << " deg, median " << ins->metrics["heading_vs_course_median_deg"] << " deg over "
-            << ins->metrics["heading_vs_course_count"] << " epochs\n";
+            << " deg, median " << ins->fix_metrics.heading_vs_course_median_deg << " deg over "
+            << ins->fix_metrics.heading_vs_course_count << " epochs\n";
   EXPECT_LT(drift, kMaxOutageDriftM);
   EXPECT_LE(rms, drift);
   EXPECT_GT(drift, 0.05);  // 30 s of free inertial drift on a MEMS IMU is never centimetres
   EXPECT_LT(hdg, kMaxHeadingRmsDeg);
-  EXPECT_GT(ins->metrics["heading_vs_course_count"].get<int>(), 500);
+  EXPECT_GT(ins->fix_metrics.heading_vs_course_count, 500u);
 }
 
 // The NHC is what bounds the drift on this log (replay_notes.md): without it the same outage
@@ -129,7 +128,7 @@ TEST(ReplayRealCar, WithoutNhcTheOutageDriftIsTiltDominated) {
   d.estimator.options.nhc_sigma_mps = 0.0;
   const ReplayResult r = execute_replay(d);
   ASSERT_EQ(r.methods.size(), 1u);
-  const double drift = r.methods[0].metrics["outage_max_drift_m"].get<double>();
+  const double drift = r.methods[0].fix_metrics.outage_max_drift_m;
   std::cout << "gnss_ins without NHC: outage max drift " << drift << " m\n";
   EXPECT_GT(drift, 30.0);
 }

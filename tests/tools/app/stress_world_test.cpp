@@ -28,12 +28,12 @@ TEST(StressWorlds, TunnelDegeneratesTheLioForMostOfIt) {
   const auto world = build_world_assets(s);
   const RunResult r = execute_run(s, *world, s.seed, lio_only());
   ASSERT_FALSE(r.failed) << r.failure_reason;
-  ASSERT_FALSE(r.lio.empty());
+  ASSERT_FALSE(r.sim.streams.lio.empty());
   const sim::StraightRoad& road = world->model->layout().road;
   const double reach = s.lidar.effective_max_range_m();
   int inside = 0, inside_degenerate = 0, deep = 0, deep_degenerate = 0, outside = 0, outside_degenerate = 0;
-  for (const OdometrySample& o : r.lio) {
-    const double east = r.drive.truth.interpolate(o.t_s).p_n_m.y();
+  for (const OdometrySample& o : r.sim.streams.lio) {
+    const double east = r.sim.drive.truth.interpolate(o.t_s).p_n_m.y();
     const bool degenerate = o.degenerate;
     if (east > road.roof_x0_m && east < road.roof_x1_m) {
       ++inside;
@@ -65,13 +65,13 @@ TEST(StressWorlds, SlopeLiftsTheTruthByTheHillHeight) {
   const auto world = build_world_assets(s);
   const RunResult r = execute_run(s, *world, s.seed, lio_only());
   ASSERT_FALSE(r.failed) << r.failure_reason;
-  const double z0 = -r.drive.truth.samples.front().p_n_m.z();
+  const double z0 = -r.sim.drive.truth.samples.front().p_n_m.z();
   double top = -1e9;
-  for (const TruthSample& t : r.drive.truth.samples) top = std::max(top, -t.p_n_m.z() - z0);
+  for (const TruthSample& t : r.sim.drive.truth.samples) top = std::max(top, -t.p_n_m.z() - z0);
   EXPECT_NEAR(top, s.world.hill_height_m, 0.05);
-  EXPECT_NEAR(-r.drive.truth.samples.back().p_n_m.z() - z0, 0.0, 0.05) << "the route ends past the hill";
-  ASSERT_GT(r.lio.size(), 100u);
-  for (const OdometrySample& o : r.lio) ASSERT_TRUE(o.p_l_m.allFinite() && o.q_l_b.coeffs().allFinite());
+  EXPECT_NEAR(-r.sim.drive.truth.samples.back().p_n_m.z() - z0, 0.0, 0.05) << "the route ends past the hill";
+  ASSERT_GT(r.sim.streams.lio.size(), 100u);
+  for (const OdometrySample& o : r.sim.streams.lio) ASSERT_TRUE(o.p_l_m.allFinite() && o.q_l_b.coeffs().allFinite());
 }
 
 }  // namespace
