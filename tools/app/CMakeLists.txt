@@ -19,6 +19,7 @@ add_library(winta_app STATIC
   output_dir.cpp
   batch.cpp
   batch_summary.cpp
+  batch_commands.cpp
   replay_description.cpp
   replay.cpp
   sweep.cpp

@@ -1,19 +1,12 @@
 // winta sweep SCENARIO --param k=v1,v2,... | k=start:stop:step ... [--sample lhs|sobol --points M]
 //             (values: numbers, true/false or strings, validated like --set)
 //             --runs N [--threads T] [--seed MASTER] [--set k=v]... --out DIR [--resume] [--force]
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
-#include "app/output_dir.h"
-#include "app/run_pipeline.h"
-#include "app/scenario.h"
-#include "app/sweep.h"
+#include "app/batch_commands.h"
 #include "cli/commands.h"
-#include "io/atomic_file.h"
 
 namespace winta::cli {
-using nlohmann::json;
 
 namespace {
 
@@ -26,45 +19,21 @@ struct SweepArgs {
   bool resume = false, force = false, quiet = false;
 };
 
-int run_sweep_command(const SweepArgs& a) {
-  const auto overrides = parse_sets(a.sets);
-  const app::ScenarioDocument doc = app::load_scenario_document(a.scenario, overrides);
-  const app::Scenario base = app::parse_scenario(doc);
-
-  app::SweepSpec spec;
-  spec.params = a.params;
-  spec.sample = a.sample;
-  spec.points = a.points;
-  app::SweepRunOptions opt;
-  opt.runs = a.runs ? a.runs : static_cast<std::uint64_t>(base.monte_carlo.runs);
-  opt.master_seed = a.seed ? a.seed : base.monte_carlo.master_seed;
-  opt.threads = std::max(1, a.threads);
-  opt.progress = !a.quiet;
-  spec.design_seed = opt.master_seed;
-
-  const app::SweepPlan plan = app::make_sweep_plan(spec);
-  // Every point's scenario is validated before anything runs or is written.
-  const auto points = app::resolve_sweep_points(doc, plan);
-
-  const json def = app::sweep_definition(base.name, spec, plan, opt, base);
-  if (a.resume && std::filesystem::exists(a.out + "/sweep_def.json")) {
-    const json old = json::parse(std::ifstream(a.out + "/sweep_def.json"));
-    if (old != def)
-      throw std::invalid_argument("--resume " + a.out + ": expected the same scenario, parameters, runs and seed as the "
-                                  "interrupted sweep, found a different sweep definition in sweep_def.json");
-  }
-  app::prepare_output_dir(a.out, a.resume ? app::OutDirMode::Resume
-                                          : (a.force ? app::OutDirMode::Force : app::OutDirMode::Fresh));
-  if (a.force) std::filesystem::remove_all(a.out + "/points");  // stale points of an older sweep
-  io::write_file_atomic(a.out + "/sweep_def.json", def.dump(2) + "\n");
-  app::write_resolved_scenario(a.out, base);
-
-  std::cout << "sweep " << base.name << ": " << plan.kind << ", " << plan.points.size() << " points x " << opt.runs
-            << " runs (master seed " << opt.master_seed << ")\n";
-  std::cout << app::replaced_draws_note(app::replaced_draw_keys(points));
-  app::run_sweep(a.out, base.name, plan, points, opt);
-  std::cout << "sweep: " << a.out << "/sweep.md, " << a.out << "/sweep.json\n";
-  return 0;
+app::SweepRequest to_request(const SweepArgs& a) {
+  app::SweepRequest r;
+  r.scenario = a.scenario;
+  r.overrides = parse_sets(a.sets);
+  r.out = a.out;
+  r.params = a.params;
+  r.sample = a.sample;
+  r.points = a.points;
+  r.runs = a.runs;
+  r.master_seed = a.seed;
+  r.threads = a.threads;
+  r.resume = a.resume;
+  r.force = a.force;
+  r.quiet = a.quiet;
+  return r;
 }
 
 }  // namespace
@@ -90,7 +59,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
   cmd->add_flag("--resume", a->resume, "Complete an interrupted sweep in DIR (finished runs are kept)");
   cmd->add_flag("--force", a->force, "Overwrite the results of a previous sweep in DIR");
   cmd->add_flag("--quiet", a->quiet, "No progress bar");
-  cmd->callback([&action, a] { action = [a] { return run_sweep_command(*a); }; });
+  cmd->callback([&action, a] { action = [a] { return app::run_sweep_batch(to_request(*a), std::cout); }; });
 }
 
 }  // namespace winta::cli
