@@ -20,6 +20,9 @@ add_library(winta_app STATIC
   batch.cpp
   batch_summary.cpp
   batch_commands.cpp
+  bench.cpp
+  exit_codes.cpp
+  export_run.cpp
   replay_description.cpp
   replay.cpp
   sweep.cpp

@@ -1,8 +1,7 @@
 // winta: simulation and Monte-Carlo evaluation testbed for WinTA-GIL heading refinement.
 #include <iostream>
 
-#include "app/scenario_error.h"
-#include "io/input_error.h"
+#include "app/exit_codes.h"
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -25,19 +24,5 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  try {
-    return action ? action() : 0;
-  } catch (const winta::app::ScenarioError& e) {
-    std::cerr << "winta: error: " << e.what() << "\n";
-    return 2;
-  } catch (const winta::io::InputError& e) {
-    std::cerr << "winta: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "winta: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "winta: failed: " << e.what() << "\n";
-    return 1;
-  }
+  return winta::app::run_with_exit_codes(action, std::cerr);
 }
