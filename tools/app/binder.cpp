@@ -14,7 +14,7 @@ std::string range_text(const Range& r) {
   std::ostringstream s;
   s.precision(10);
   const bool lo = std::isfinite(r.min), hi = std::isfinite(r.max);
-  if (lo && hi) s << "[" << r.min << ", " << r.max << "]";
+  if (lo && hi) s << (r.min_exclusive ? "(" : "[") << r.min << ", " << r.max << (r.max_exclusive ? ")" : "]");
   else if (lo) s << (r.min_exclusive ? "> " : ">= ") << r.min;
   else if (hi) s << "<= " << r.max;
   return s.str();

@@ -155,6 +155,10 @@ Scenario parse_scenario(const ScenarioDocument& doc_in, bool check_route_in_worl
   check_struct(doc, "/estimator", s.estimator.options.validate(), keys["estimator"]);
   check_struct(doc, "/estimator/lio", s.estimator.lio.validate(), keys["estimator"]["lio"]);
   check_struct(doc, "/evaluation", s.evaluation.metrics.validate(), keys["evaluation"]);
+  // the outage derivation runs at the receiver's rate (app/simulate_streams.cpp: truth_reference)
+  eval::GnssOutageOptions outages = s.evaluation.outages;
+  outages.rate_hz = s.gnss.rate_hz;
+  check_struct(doc, "/evaluation", outages.validate(), keys["evaluation"]);
   if (doc.resolved.contains("monte_carlo")) parse_vary(doc, s);
   if (check_route_in_world) {
     const sim::SimModel model(s.world, s.vehicle, s.physics);

@@ -48,26 +48,26 @@ void bind_geometry(Binder& b, sim::GeometryItem& g) {
 void bind_world(Binder& b, sim::WorldOptions& o) {
   b.field("type", o.type, {"city", "street_canyon", "campus", "tunnel", "hill", "open_field", "empty"}, "procedural layout");
   b.field("seed", o.seed, "layout seed");
-  b.field("blocks_x", o.blocks_x, between(1, 20), "blocks east-west (city, campus)");
-  b.field("blocks_y", o.blocks_y, between(1, 20), "blocks north-south (city, campus)");
-  b.field("block_size_m", o.block_size_m, between(5.0, 500.0), "side of one block [m]");
-  b.field("street_width_m", o.street_width_m, between(3.0, 60.0), "street width kerb to kerb [m]");
-  b.field("setback_m", o.setback_m, between(0.0, 50.0), "kerb-to-building margin [m]");
+  b.field("blocks_x", o.blocks_x, between(1, 8), "blocks east-west (city, campus)");
+  b.field("blocks_y", o.blocks_y, between(1, 8), "blocks north-south (city, campus)");
+  b.field("block_size_m", o.block_size_m, between(10.0, 500.0), "side of one block [m]");
+  b.field("street_width_m", o.street_width_m, between(4.0, 60.0), "street width kerb to kerb [m]");
+  b.field("setback_m", o.setback_m, between(0.5, 50.0), "kerb-to-building margin [m]");
   b.field("building_height_min_m", o.building_height_min_m, between(1.0, 500.0), "lowest building [m]");
   b.field("building_height_max_m", o.building_height_max_m, between(1.0, 500.0), "tallest building [m]");
   b.field("building_fill", o.building_fill, kUnit, "probability that a lot has a building [-]");
   b.field("pole_spacing_m", o.pole_spacing_m, kNonNeg, "street-light pole spacing, 0 = none [m]");
-  b.field("tree_density", o.tree_density, between(0.0, 1.0), "trees per m^2 of free lot area [1/m^2]");
-  b.field("street_length_m", o.street_length_m, between(20.0, 5000.0), "canyon / tunnel road length [m]");
+  b.field("tree_density", o.tree_density, between(0.0, 0.05), "trees per m^2 of free lot area [1/m^2]");
+  b.field("street_length_m", o.street_length_m, between(50.0, 5000.0), "canyon / tunnel road length [m]");
   b.field("canyon_height_min_m", o.canyon_height_min_m, between(1.0, 500.0), "canyon building height min [m]");
   b.field("canyon_height_max_m", o.canyon_height_max_m, between(1.0, 500.0), "canyon building height max [m]");
-  b.field("tunnel_length_m", o.tunnel_length_m, between(5.0, 5000.0), "roofed section length [m]");
-  b.field("tunnel_width_m", o.tunnel_width_m, between(3.0, 50.0), "tunnel inner width [m]");
-  b.field("tunnel_height_m", o.tunnel_height_m, between(2.5, 30.0), "tunnel inner height [m]");
+  b.field("tunnel_length_m", o.tunnel_length_m, between(10.0, 5000.0), "roofed section length [m]");
+  b.field("tunnel_width_m", o.tunnel_width_m, between(4.0, 50.0), "tunnel inner width [m]");
+  b.field("tunnel_height_m", o.tunnel_height_m, between(3.0, 30.0), "tunnel inner height [m]");
   b.field("hill_height_m", o.hill_height_m, between(0.1, 20.0), "hill: flat top above the ground [m]");
   b.field("hill_grade", o.hill_grade, between(0.005, 0.3), "hill: rise over run of both ramps [-]");
   b.field("hill_top_length_m", o.hill_top_length_m, between(0.0, 1000.0), "hill: flat top length [m]");
-  b.field("field_half_size_m", o.field_half_size_m, between(10.0, 5000.0), "open field half size [m]");
+  b.field("field_half_size_m", o.field_half_size_m, between(20.0, 5000.0), "open field half size [m]");
   b.array("geometry", o.extra, bind_geometry, 0, "explicit static geometry added to the layout");
 }
 
@@ -106,9 +106,9 @@ void bind_route(Binder& b, sim::RouteOptions& o) {
   b.field("laps", o.laps, between(1, 1000), "laps of a closed route");
   b.field("start_offset_m", o.start_offset_m, kNonNeg, "start this far along the route [m]");
   b.field("corner_radius_m", o.corner_radius_m, between(0.5, 200.0), "corner fillet radius [m]");
-  b.field("sample_spacing_m", o.sample_spacing_m, between(0.01, 5.0), "dense polyline spacing [m]");
+  b.field("sample_spacing_m", o.sample_spacing_m, between_above(0.01, 2.0), "dense polyline spacing [m]");
   b.field("static_start_s", o.static_start_s, kNonNeg, "stand still this long at the start [s]");
-  b.field("cruise_speed_mps", o.cruise_speed_mps, between(0.05, 60.0), "speed on straights [m/s]");
+  b.field("cruise_speed_mps", o.cruise_speed_mps, between(0.05, 30.0), "speed on straights [m/s]");
   b.field("accel_limit_mps2", o.accel_limit_mps2, between(0.01, 10.0), "longitudinal acceleration limit [m/s^2]");
   b.field("decel_limit_mps2", o.decel_limit_mps2, between(0.01, 10.0), "braking limit [m/s^2]");
   b.field("lat_accel_limit_mps2", o.lat_accel_limit_mps2, between(0.01, 10.0), "lateral acceleration limit [m/s^2]");
@@ -213,7 +213,7 @@ void bind_gnss(Binder& b, sim::GnssOptions& o) {
   b.field("orbit_inclination_deg", o.orbit_inclination_deg, between(0.0, 90.0), "orbit inclination [deg]");
   b.field("start_converged", o.start_converged, "the receiver holds FIX at t = 0 (it was already running)");
   b.field("elevation_mask_deg", o.elevation_mask_deg, between(0.0, 60.0), "elevation mask [deg]");
-  b.field("sat_period_s", o.sat_period_s, kPos, "apparent orbital period [s]");
+  b.field("sat_period_s", o.sat_period_s, above(3600.0), "apparent orbital period [s]");
 }
 
 void bind_lidar(Binder& b, sim::LidarOptions& o) {
@@ -244,7 +244,7 @@ void bind_lidar(Binder& b, sim::LidarOptions& o) {
   b.field("range_sigma_m", o.range_sigma_m, between(0.0, 1.0), "range noise 1-sigma [m]");
   b.field("dropout_probability", o.dropout_probability, between(0.0, 0.99), "random dropout probability [-]");
   b.field("grazing_cutoff_deg", o.grazing_cutoff_deg, between(1.0, 90.0), "returns above this incidence are lost [deg]");
-  b.field("beam_divergence_rad", o.beam_divergence_rad, between(0.0, 0.1), "full beam divergence [rad]");
+  b.field("beam_divergence_rad", o.beam_divergence_rad, between_below(0.0, 0.1), "full beam divergence [rad]");
   b.field("pose_knot_spacing_s", o.pose_knot_spacing_s, between(0.0, 0.01), "truth interpolation knot spacing [s]");
 }
 
@@ -320,7 +320,7 @@ void bind_init(Binder& b, est::InitOptions& o) {
 void bind_winta(Binder& b, est::WintaOptions& o) {
   b.field("window_size", o.window_size, between(3, 1000), "N: GNSS epochs per window (Eq. 1-5)");
   b.field("tau_sigma_m", o.tau_sigma_m, kPos, "tau_sigma: max mean composite sigma (Eq. 2) [m]");
-  b.field("tau_eta", o.tau_eta, between(-1.0, 1.0), "tau_eta: min Pearson correlation (Eq. 4) [-]");
+  b.field("tau_eta", o.tau_eta, between_below(-1.0, 1.0), "tau_eta: min Pearson correlation (Eq. 4) [-]");
   b.field("pcc_min_std_m", o.pcc_min_std_m, kNonNeg, "displacement std floor below which the PCC is undefined [m]");
   b.field("pcc_noise_factor", o.pcc_noise_factor, kNonNeg, "noise factor of that floor [-]");
   b.field("max_speed_mismatch_rel", o.max_speed_mismatch_rel, kPos, "LIO/GNSS displacement agreement (relative) [-]");
@@ -381,14 +381,14 @@ void bind_lio(Binder& b, est::LioOptions& o) {
   b.field("knn", o.knn, between(3, 16), "neighbours per plane fit");
   b.field("max_neighbour_dist_m", o.max_neighbour_dist_m, kPos, "reject a plane if the k-th neighbour is farther [m]");
   b.field("plane_min_extent_m", o.plane_min_extent_m, kNonNeg, "neighbours' std along the 2nd principal axis [m]");
-  b.field("residual_gate", o.residual_gate, between(0.0, 1.0), "FAST-LIO residual score gate [-]");
+  b.field("residual_gate", o.residual_gate, between_below(0.0, 1.0), "FAST-LIO residual score gate [-]");
   b.field("voxel_planes", o.voxel_planes, "match points to cached per-voxel planes before kNN");
   b.field("voxel_plane_min_points", o.voxel_plane_min_points, between(3, 255), "points a map voxel needs for its own plane [-]");
   b.field("voxel_plane_threshold_m", o.voxel_plane_threshold_m, kPos, "every point of a voxel within this of its plane [m]");
   b.field("max_registration_points", o.max_registration_points, between(0, 1000000), "points per registration, 0 = all");
   b.field("degeneracy_project_eig", o.degeneracy_project_eig, kNonNeg, "pose directions with less information are left to the IMU [-]");
   b.field("plane_threshold_m", o.plane_threshold_m, kPos, "plane fit threshold [m]");
-  b.field("max_iterations", o.max_iterations, between(1, 50), "iterated-update iterations");
+  b.field("max_iterations", o.max_iterations, between(1, 20), "iterated-update iterations");
   b.field("point_sigma_m", o.point_sigma_m, kPos, "point-to-plane residual sigma [m]");
   b.field("degeneracy_min_eig", o.degeneracy_min_eig, kNonNeg, "degeneracy threshold on the information [-]");
   b.field("gyro_noise_rad_s_rthz", o.gyro_noise_rad_s_rthz, kPos, "gyro noise density [rad/s/sqrt(Hz)]");

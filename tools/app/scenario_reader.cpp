@@ -17,7 +17,9 @@ std::string fmt(double v) {
 }
 std::string range_text(const Range& r) {
   const bool has_min = std::isfinite(r.min), has_max = std::isfinite(r.max);
-  if (has_min && has_max) return "a number in [" + fmt(r.min) + ", " + fmt(r.max) + "]";
+  if (has_min && has_max)
+    return std::string("a number in ") + (r.min_exclusive ? "(" : "[") + fmt(r.min) + ", " + fmt(r.max) +
+           (r.max_exclusive ? ")" : "]");
   if (has_min) return std::string("a number ") + (r.min_exclusive ? "> " : ">= ") + fmt(r.min);
   if (has_max) return "a number <= " + fmt(r.max);
   return "a number";
@@ -49,7 +51,8 @@ double ScenarioReader::number(const std::string& pointer, Range r) const {
   if (!v.is_number()) fail(pointer, range_text(r), shown(v));
   const double x = v.get<double>();
   const bool low = r.min_exclusive ? !(x > r.min) : !(x >= r.min);
-  if (!std::isfinite(x) || low || x > r.max) fail(pointer, range_text(r), fmt(x));
+  const bool high = r.max_exclusive ? !(x < r.max) : !(x <= r.max);
+  if (!std::isfinite(x) || low || high) fail(pointer, range_text(r), fmt(x));
   return x;
 }
 

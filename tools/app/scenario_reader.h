@@ -18,10 +18,14 @@ struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  // true: value must be > min
+  bool max_exclusive = false;  // true: value must be < max
 };
 inline Range at_least(double v) { return {v, std::numeric_limits<double>::infinity(), false}; }
 inline Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
 inline Range between(double lo, double hi) { return {lo, hi, false}; }
+inline Range above(double v) { return {v, std::numeric_limits<double>::infinity(), true}; }
+inline Range between_above(double lo, double hi) { return {lo, hi, true}; }        // (lo, hi]
+inline Range between_below(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
 
 class ScenarioReader {
  public:

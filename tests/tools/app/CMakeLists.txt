@@ -1,5 +1,5 @@
 winta_add_gtest(NAME app_scenario_tests LABEL unit
-  SOURCES scenario_document_test.cpp scenario_test.cpp
+  SOURCES scenario_document_test.cpp scenario_test.cpp key_ranges_test.cpp
   LIBS winta_app)
 
 # Replay of real logs (issue 6, H9). The real-log tests skip when ../shared/data/real is absent, and
