@@ -9,7 +9,7 @@
 // The sums are grouped exactly as Eigen groups them in this build (SSE2, no FMA): rows 0 and 1
 // are one packet accumulated column by column, ((m0 x + m1 y) + m2 z); row 2 is the scalar
 // reduction, which Eigen splits as m0 x + (m1 y + m2 z). So outputs stay bit for bit the same;
-// tests/sim/lidar/test_rotate3.cpp checks that against Eigen.
+// tests/sim/lidar/rotate3_test.cpp checks that against Eigen.
 #include <Eigen/Core>
 
 namespace winta::sim {

@@ -5,7 +5,7 @@
 
 #include "core/rotation.h"
 #include "estimator/winta/matched_pairs.h"
-#include "synthetic_drive.h"
+#include "support/synthetic_drive.h"
 
 namespace winta::est {
 namespace {

@@ -10,7 +10,7 @@
 #include "core/random.h"
 #include "core/rotation.h"
 #include "estimator/winta/winta_gil.h"
-#include "synthetic_drive.h"
+#include "support/synthetic_drive.h"
 
 namespace winta::est {
 namespace {
