@@ -15,12 +15,14 @@ import json
 import os
 import random
 import re
-import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from cli_test_support import cleanup, report  # noqa: E402
 
 
 def records(path):
@@ -158,15 +160,8 @@ def main():
         if p.returncode != 2 or os.listdir(other) != ["notes.txt"]:
             fails.append("mc into a dir with a foreign file: exit %d, contents %s" % (p.returncode, os.listdir(other)))
     finally:
-        if keep:
-            print("kept", tmp)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
-    if fails:
-        print("%d FAILURES:\n  " % len(fails) + "\n  ".join(fails))
-        return 1
-    print("ok: kill/resume complete and identical, --rerun-failed exact, --out refuses non-empty dirs")
-    return 0
+        cleanup(tmp, keep)
+    return report(fails, "ok: kill/resume complete and identical, --rerun-failed exact, --out refuses non-empty dirs")
 
 
 if __name__ == "__main__":

@@ -9,10 +9,12 @@ usage: determinism.py WINTA_BINARY SCENARIO [--runs N] [--keep]
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from cli_test_support import cleanup, report  # noqa: E402
 
 # Files allowed to differ between two identical `winta run`s: none. If a file must carry
 # timings, name it here with the reason.
@@ -85,15 +87,8 @@ def main():
     except RuntimeError as e:
         fails.append(str(e))
     finally:
-        if "--keep" in args:
-            print("kept", tmp)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
-    if fails:
-        print("%d FAILURES:\n  " % len(fails) + "\n  ".join(fails))
-        return 1
-    print("ok: deterministic")
-    return 0
+        cleanup(tmp, "--keep" in args)
+    return report(fails, "ok: deterministic")
 
 
 if __name__ == "__main__":

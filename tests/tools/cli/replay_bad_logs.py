@@ -12,10 +12,12 @@ usage: replay_bad_logs.py WINTA_BINARY SCENARIO [--keep]
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from cli_test_support import cleanup, report  # noqa: E402
 
 # file -> (column index of the time tag, 1-based line to break)
 FILES = {"imu.txt": (0, 10), "gnss.txt": (0, 5), "truth.nav": (1, 10)}
@@ -108,15 +110,8 @@ def main():
                     fails.append("%s/%s: %s\n    stderr: %s" % (name, mname, "; ".join(problems), p.stderr.strip()[:300]))
         print("replayed %d mutated log files (%s)" % (n, ", ".join(FILES)))
     finally:
-        if "--keep" in sys.argv:
-            print("kept", tmp)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
-    if fails:
-        print("%d FAILURES:\n  " % len(fails) + "\n  ".join(fails))
-        return 1
-    print("ok: every mutated log rejected with exit 2 naming file:line")
-    return 0
+        cleanup(tmp, "--keep" in sys.argv)
+    return report(fails, "ok: every mutated log rejected with exit 2 naming file:line")
 
 
 if __name__ == "__main__":

@@ -21,11 +21,13 @@ import json
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from cli_test_support import cleanup, report  # noqa: E402
 
 # CI overrides for scenarios that take minutes as written (documented in scenarios/stress/README.md).
 SHORTEN = {"standstill": ["--set", "duration_s=60"],
@@ -167,15 +169,8 @@ def main():
             if name == "standstill" and accepts > 0:
                 fails.append("standstill: WinTA-GIL accepted %d windows without motion" % accepts)
     finally:
-        if "--keep" in args:
-            print("kept", tmp)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
-    if fails:
-        print("%d FAILURES:\n  " % len(fails) + "\n  ".join(fails))
-        return 1
-    print("ok: all stress scenarios ran, no NaN, rejections counted")
-    return 0
+        cleanup(tmp, "--keep" in args)
+    return report(fails, "ok: all stress scenarios ran, no NaN, rejections counted")
 
 
 if __name__ == "__main__":
