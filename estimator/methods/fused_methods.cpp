@@ -48,48 +48,24 @@ PoseSample pose_from(const ErrorStateEkf& ekf) {
   return p;
 }
 
-}  // namespace
-
-MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOptions& o) {
-  const std::string name = to_string(id);
-  MethodResult r;
-  auto fail = [&](double t, const std::string& why) {
-    r.failed = true;
-    r.failure_reason = why + " (t = " + std::to_string(t) + " s)";
-    return r;
-  };
-  if (in.imu.empty()) return fail(0.0, "no IMU data");
-  const LocalNedFrame frame(in.origin);
-  const Initialization init =
-      initialize_navigation(frame, in.imu, in.gnss, in.mounting, in.heading_prior, o.init, o.ekf);
-  if (!init.ok) return fail(0.0, "initialization: " + init.reason);
-  ErrorStateEkf ekf(frame, o.ekf, init.x0, init.errors0, init.P0, in.gnss[init.first_gnss_index].status);
-  {
-    Event e = make_event(init.x0.t_s, name, "init", init.note);
-    const Eigen::Vector3d rpy = euler_from_quat(init.x0.q_n_b) * kRadToDeg;
-    e.values = {{"roll_deg", rpy.x()}, {"pitch_deg", rpy.y()}, {"yaw_deg", rpy.z()},
-                {"yaw_sigma_deg", in.heading_prior.sigma_rad * kRadToDeg},
-                {"static_s", init.static_start.t_end_s - init.static_start.t_begin_s},
-                {"static_found", init.static_start.found ? 1.0 : 0.0}};
-    r.events.push_back(e);
+// The options of a WinTA-GIL method: the paper's (winta_gil), an ablation, or the consistent variant.
+WintaOptions winta_options(MethodId id, const EstimatorOptions& o) {
+  WintaOptions wo = o.winta;
+  wo.method = to_string(id);
+  if (id == MethodId::NoImuComp) wo.imu_compensation = false;
+  if (id == MethodId::NoQualityFilter) wo.quality_filter = false;
+  if (id == MethodId::HalfWeight) wo.injection_weight = 0.5;
+  if (id == MethodId::WintaGilConsistent) {
+    wo.discount_reused_gnss = o.winta_consistent.discount_reused_gnss;
+    wo.informative_sigma_ratio = o.winta_consistent.informative_sigma_ratio;
+    wo.geometric_sigma_floor = o.winta_consistent.geometric_sigma_floor;
   }
-  const bool use_lio = id != MethodId::GnssIns;
-  std::optional<WintaGil> winta;
-  if (uses_winta(id)) {
-    WintaOptions wo = o.winta;
-    wo.method = name;
-    if (id == MethodId::NoImuComp) wo.imu_compensation = false;
-    if (id == MethodId::NoQualityFilter) wo.quality_filter = false;
-    if (id == MethodId::HalfWeight) wo.injection_weight = 0.5;
-    if (id == MethodId::WintaGilConsistent) {
-      wo.discount_reused_gnss = o.winta_consistent.discount_reused_gnss;
-      wo.informative_sigma_ratio = o.winta_consistent.informative_sigma_ratio;
-      wo.geometric_sigma_floor = o.winta_consistent.geometric_sigma_floor;
-    }
-    winta.emplace(wo, in.mounting);
-  }
+  return wo;
+}
 
-  // merged event list
+// The merged, time-ordered events of a run: ZUPTs over the static start, NHC pseudo-measurements,
+// GNSS epochs, LIO outputs and the output grid (plus every GNSS epoch) from the filter start.
+std::vector<Ev> fused_schedule(const EstimatorInput& in, const Initialization& init, const EstimatorOptions& o) {
   const double t0 = init.x0.t_s;
   const double t_first = in.imu.front().t_s - in.imu.front().dt_s;
   const double t_last = in.imu.back().t_s;
@@ -131,19 +107,58 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
     return static_cast<int>(a.type) < static_cast<int>(b.type);
   });
 
+  return evs;
+}
+
   // LIO velocity in l: as reported, or (replayed TUM trajectories carry none: all-zero
   // velocities) the central difference of the LIO positions
-  std::vector<Eigen::Vector3d> v_lio(in.lio.size(), Eigen::Vector3d::Zero());
-  {
-    const bool has_velocity = std::any_of(in.lio.begin(), in.lio.end(),
-                                          [](const OdometrySample& l) { return l.v_l_mps.squaredNorm() > 0.0; });
-    for (std::size_t j = 0; j < in.lio.size(); ++j) {
-      if (has_velocity) { v_lio[j] = in.lio[j].v_l_mps; continue; }
-      const std::size_t a = j > 0 ? j - 1 : j, b = j + 1 < in.lio.size() ? j + 1 : j;
-      const double dt = in.lio[b].t_s - in.lio[a].t_s;
-      if (dt > 0) v_lio[j] = (in.lio[b].p_l_m - in.lio[a].p_l_m) / dt;
-    }
+std::vector<Eigen::Vector3d> lio_velocities(const std::vector<OdometrySample>& lio) {
+  std::vector<Eigen::Vector3d> v_lio(lio.size(), Eigen::Vector3d::Zero());
+  const bool has_velocity =
+      std::any_of(lio.begin(), lio.end(), [](const OdometrySample& l) { return l.v_l_mps.squaredNorm() > 0.0; });
+  for (std::size_t j = 0; j < lio.size(); ++j) {
+    if (has_velocity) { v_lio[j] = lio[j].v_l_mps; continue; }
+    const std::size_t a = j > 0 ? j - 1 : j, b = j + 1 < lio.size() ? j + 1 : j;
+    const double dt = lio[b].t_s - lio[a].t_s;
+    if (dt > 0) v_lio[j] = (lio[b].p_l_m - lio[a].p_l_m) / dt;
   }
+  return v_lio;
+}
+
+
+}  // namespace
+
+MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOptions& o) {
+  const std::string name = to_string(id);
+  MethodResult r;
+  auto fail = [&](double t, const std::string& why) {
+    r.failed = true;
+    r.failure_reason = why + " (t = " + std::to_string(t) + " s)";
+    return r;
+  };
+  if (in.imu.empty()) return fail(0.0, "no IMU data");
+  const LocalNedFrame frame(in.origin);
+  const Initialization init =
+      initialize_navigation(frame, in.imu, in.gnss, in.mounting, in.heading_prior, o.init, o.ekf);
+  if (!init.ok) return fail(0.0, "initialization: " + init.reason);
+  ErrorStateEkf ekf(frame, o.ekf, init.x0, init.errors0, init.P0, in.gnss[init.first_gnss_index].status);
+  {
+    Event e = make_event(init.x0.t_s, name, "init", init.note);
+    const Eigen::Vector3d rpy = euler_from_quat(init.x0.q_n_b) * kRadToDeg;
+    e.values = {{"roll_deg", rpy.x()}, {"pitch_deg", rpy.y()}, {"yaw_deg", rpy.z()},
+                {"yaw_sigma_deg", in.heading_prior.sigma_rad * kRadToDeg},
+                {"static_s", init.static_start.t_end_s - init.static_start.t_begin_s},
+                {"static_found", init.static_start.found ? 1.0 : 0.0}};
+    r.events.push_back(e);
+  }
+  const bool use_lio = id != MethodId::GnssIns;
+  std::optional<WintaGil> winta;
+  if (uses_winta(id)) winta.emplace(winta_options(id, o), in.mounting);
+
+  const double t0 = init.x0.t_s;
+  const std::vector<Ev> evs = fused_schedule(in, init, o);
+
+  const std::vector<Eigen::Vector3d> v_lio = lio_velocities(in.lio);
 
   // pose fusion (estimator.baseline.lio_fusion = pose): velocity updates until it is anchored
   std::optional<LioPoseFusion> pose_fusion;
