@@ -126,6 +126,110 @@ std::vector<Eigen::Vector3d> lio_velocities(const std::vector<OdometrySample>& l
 }
 
 
+// What the event handlers share: the filter, the optional WinTA-GIL pipeline and LIO pose
+// fusion, the result being built and the counters of the summary event.
+struct FusedLoop {
+  const EstimatorInput& in;
+  const EstimatorOptions& o;
+  const std::string& name;
+  double t0;                      // filter start [s]
+  bool use_lio;
+  std::size_t first_gnss_index;   // the epoch the filter was initialized from
+  const std::vector<Eigen::Vector3d>& v_lio;
+  ErrorStateEkf& ekf;
+  std::optional<WintaGil>& winta;
+  std::optional<LioPoseFusion>& pose_fusion;
+  MethodResult& r;
+  bool reanchor = false;  // a WinTA-GIL heading was injected: fix the l->n transform anew
+  double last_lio_update_t = -1e300;
+  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_heading = 0;
+};
+
+// A LIO output: to WinTA-GIL, then a body-velocity update (or, with pose fusion, an anchor or a
+// pose update) at most at lio_update_rate_hz.
+void on_lio(FusedLoop& f, const Ev& ev) {
+  const OdometrySample& l = f.in.lio[ev.index];
+  if (f.winta) f.winta->add_lio(l);
+  if (!f.use_lio || ev.t_s <= f.t0 + kEps) return;
+  if (f.o.lio_skip_degenerate && l.degenerate) return;
+  if (!f.v_lio[ev.index].allFinite() || !l.q_l_b.coeffs().allFinite()) return;
+  if (ev.t_s - f.last_lio_update_t < 1.0 / f.o.lio_update_rate_hz - kEps) return;
+  if (f.pose_fusion) {
+    const double yaw_sigma = std::sqrt(f.ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
+    if (f.reanchor || (!f.pose_fusion->anchored() && yaw_sigma <= f.o.lio_pose.anchor_yaw_sigma_rad)) {
+      f.pose_fusion->anchor(f.ekf.nav(), l);
+      f.reanchor = false;
+      f.r.events.push_back(make_event(ev.t_s, f.name, "lio_anchor", "l->n transform fixed from the filter pose"));
+      f.last_lio_update_t = ev.t_s;
+      return;
+    }
+    if (f.pose_fusion->anchored()) {
+      if (f.pose_fusion->update(f.ekf, l).applied) ++f.n_lio;
+      f.last_lio_update_t = ev.t_s;
+      return;
+    }
+  }
+  // body velocity from the LIO: v_b = R_l_b^T v_l does not depend on the yaw of l in n
+  const Eigen::Vector3d v_b = l.q_l_b.conjugate() * f.v_lio[ev.index];
+  // the LIO's velocity covariance rotated into b, floored at sigma^2 (lio_velocity_covariance.h)
+  // after inflating it for the error's time correlation over the interval since the last update
+  const double dt_upd = f.last_lio_update_t > -1e299 ? ev.t_s - f.last_lio_update_t : 1.0 / f.o.lio_update_rate_hz;
+  const double infl = correlated_noise_inflation(dt_upd, f.o.lio_velocity_correlation_s);
+  const Eigen::Matrix3d cov = f.o.lio_velocity_use_covariance
+                                  ? lio_body_velocity_covariance(l, f.o.lio_velocity_sigma_mps, infl)
+                                  : Eigen::Matrix3d::Identity() * std::pow(f.o.lio_velocity_sigma_mps, 2);
+  if (f.ekf.update_body_velocity(v_b, cov).applied) ++f.n_lio;
+  f.last_lio_update_t = ev.t_s;
+}
+
+// A GNSS epoch: the position update (NIS-gated), then WinTA-GIL and its heading injection.
+// Returns the filter's health problem after it, empty when healthy.
+std::string on_gnss(FusedLoop& f, const Ev& ev, bool started) {
+  const GnssSample& g = f.in.gnss[ev.index];
+  const bool usable = static_cast<int>(g.status) >= static_cast<int>(f.o.min_update_status) &&
+                      g.p_n_m.allFinite() && g.sigma_ned_m.allFinite();
+  if (started && ev.index != f.first_gnss_index && usable) {
+    GnssSample gu = g;
+    gu.sigma_ned_m = (g.sigma_ned_m * status_scale(f.o, g.status)).cwiseMax(f.o.gnss_sigma_floor_m);
+    const UpdateResult u = f.ekf.update_gnss_position(gu, f.in.mounting.p_b_antenna_m, 1.0, f.o.gnss_nis_gate);
+    if (u.applied) {
+      ++f.n_gnss;
+    } else {
+      ++f.n_gnss_gated;
+      Event ge = make_event(g.t_s, f.name, "gnss_rejected", "NIS gate");
+      ge.values["nis"] = u.nis;
+      f.r.events.push_back(ge);
+    }
+  }
+  if (f.winta) {
+    FilterFeedback fb;
+    fb.gyro_bias_b_rad_s = f.ekf.imu_errors().gyro_bias_b_rad_s;
+    fb.yaw_sigma_rad = std::sqrt(f.ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
+    const std::optional<HeadingObservation> obs = f.winta->add_gnss(g, fb, &f.r.events);
+    if (obs && started) {
+      const double yaw_before = yaw_from_quat(f.ekf.nav().q_n_b);
+      const double var_before = f.ekf.covariance()(PHI_ID + 2, PHI_ID + 2);
+      const UpdateResult u = f.ekf.update_heading(obs->yaw_rad, obs->sigma_rad);
+      Event he = make_event(g.t_s, f.name, "heading_update", u.applied ? "" : "not applied");
+      he.values = {{"yaw_obs_deg", obs->yaw_rad * kRadToDeg},
+                   {"yaw_before_deg", yaw_before * kRadToDeg},
+                   {"innovation_deg", wrap_pi(obs->yaw_rad - yaw_before) * kRadToDeg},
+                   {"sigma_obs_deg", obs->sigma_rad * kRadToDeg},
+                   {"sigma_yaw_before_deg", std::sqrt(var_before) * kRadToDeg},
+                   {"sigma_yaw_after_deg", std::sqrt(f.ekf.covariance()(PHI_ID + 2, PHI_ID + 2)) * kRadToDeg},
+                   {"nis", u.nis}};
+      f.r.events.push_back(he);
+      if (u.applied) ++f.n_heading;
+      if (u.applied && f.pose_fusion && f.pose_fusion->anchored()) f.reanchor = true;
+    }
+  }
+  if (started) {
+    const std::string h = f.ekf.health();
+    if (!h.empty()) return h;
+  }
+  return "";
+}
+
 }  // namespace
 
 MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOptions& o) {
@@ -168,10 +272,8 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
                 o.lio_drift_degenerate_factor};
     pose_fusion.emplace(po);
   }
-  bool reanchor = false;  // a WinTA-GIL heading was injected: fix the l->n transform anew
-
-  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_zupt = 0, n_heading = 0, n_nhc = 0;
-  double last_lio_update_t = -1e300;
+  FusedLoop loop{in, o, name, t0, use_lio, init.first_gnss_index, v_lio, ekf, winta, pose_fusion, r};
+  int n_zupt = 0, n_nhc = 0;
   std::size_t e = 0;
   for (const ImuSample& s : in.imu) {
     if (winta) winta->add_imu(s);
@@ -200,84 +302,12 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
         case EvType::Nhc:
           if (started && update_nhc(ekf, o.nhc_sigma_mps).applied) ++n_nhc;
           break;
-        case EvType::Lio: {
-          const OdometrySample& l = in.lio[ev.index];
-          if (winta) winta->add_lio(l);
-          if (!use_lio || ev.t_s <= t0 + kEps) break;
-          if (o.lio_skip_degenerate && l.degenerate) break;
-          if (!v_lio[ev.index].allFinite() || !l.q_l_b.coeffs().allFinite()) break;
-          if (ev.t_s - last_lio_update_t < 1.0 / o.lio_update_rate_hz - kEps) break;
-          if (pose_fusion) {
-            const double yaw_sigma = std::sqrt(ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
-            if (reanchor || (!pose_fusion->anchored() && yaw_sigma <= o.lio_pose.anchor_yaw_sigma_rad)) {
-              pose_fusion->anchor(ekf.nav(), l);
-              reanchor = false;
-              r.events.push_back(make_event(ev.t_s, name, "lio_anchor", "l->n transform fixed from the filter pose"));
-              last_lio_update_t = ev.t_s;
-              break;
-            }
-            if (pose_fusion->anchored()) {
-              if (pose_fusion->update(ekf, l).applied) ++n_lio;
-              last_lio_update_t = ev.t_s;
-              break;
-            }
-          }
-          // body velocity from the LIO: v_b = R_l_b^T v_l does not depend on the yaw of l in n
-          const Eigen::Vector3d v_b = l.q_l_b.conjugate() * v_lio[ev.index];
-          // the LIO's velocity covariance rotated into b, floored at sigma^2 (lio_velocity_covariance.h)
-          // after inflating it for the error's time correlation over the interval since the last update
-          const double dt_upd = last_lio_update_t > -1e299 ? ev.t_s - last_lio_update_t : 1.0 / o.lio_update_rate_hz;
-          const double infl = correlated_noise_inflation(dt_upd, o.lio_velocity_correlation_s);
-          const Eigen::Matrix3d cov = o.lio_velocity_use_covariance
-                                          ? lio_body_velocity_covariance(l, o.lio_velocity_sigma_mps, infl)
-                                          : Eigen::Matrix3d::Identity() * std::pow(o.lio_velocity_sigma_mps, 2);
-          if (ekf.update_body_velocity(v_b, cov).applied) ++n_lio;
-          last_lio_update_t = ev.t_s;
+        case EvType::Lio:
+          on_lio(loop, ev);
           break;
-        }
         case EvType::Gnss: {
-          const GnssSample& g = in.gnss[ev.index];
-          const bool usable = static_cast<int>(g.status) >= static_cast<int>(o.min_update_status) &&
-                              g.p_n_m.allFinite() && g.sigma_ned_m.allFinite();
-          if (started && ev.index != init.first_gnss_index && usable) {
-            GnssSample gu = g;
-            gu.sigma_ned_m = (g.sigma_ned_m * status_scale(o, g.status)).cwiseMax(o.gnss_sigma_floor_m);
-            const UpdateResult u = ekf.update_gnss_position(gu, in.mounting.p_b_antenna_m, 1.0, o.gnss_nis_gate);
-            if (u.applied) {
-              ++n_gnss;
-            } else {
-              ++n_gnss_gated;
-              Event ge = make_event(g.t_s, name, "gnss_rejected", "NIS gate");
-              ge.values["nis"] = u.nis;
-              r.events.push_back(ge);
-            }
-          }
-          if (winta) {
-            FilterFeedback fb;
-            fb.gyro_bias_b_rad_s = ekf.imu_errors().gyro_bias_b_rad_s;
-            fb.yaw_sigma_rad = std::sqrt(ekf.covariance()(PHI_ID + 2, PHI_ID + 2));
-            const std::optional<HeadingObservation> obs = winta->add_gnss(g, fb, &r.events);
-            if (obs && started) {
-              const double yaw_before = yaw_from_quat(ekf.nav().q_n_b);
-              const double var_before = ekf.covariance()(PHI_ID + 2, PHI_ID + 2);
-              const UpdateResult u = ekf.update_heading(obs->yaw_rad, obs->sigma_rad);
-              Event he = make_event(g.t_s, name, "heading_update", u.applied ? "" : "not applied");
-              he.values = {{"yaw_obs_deg", obs->yaw_rad * kRadToDeg},
-                           {"yaw_before_deg", yaw_before * kRadToDeg},
-                           {"innovation_deg", wrap_pi(obs->yaw_rad - yaw_before) * kRadToDeg},
-                           {"sigma_obs_deg", obs->sigma_rad * kRadToDeg},
-                           {"sigma_yaw_before_deg", std::sqrt(var_before) * kRadToDeg},
-                           {"sigma_yaw_after_deg", std::sqrt(ekf.covariance()(PHI_ID + 2, PHI_ID + 2)) * kRadToDeg},
-                           {"nis", u.nis}};
-              r.events.push_back(he);
-              if (u.applied) ++n_heading;
-              if (u.applied && pose_fusion && pose_fusion->anchored()) reanchor = true;
-            }
-          }
-          if (started) {
-            const std::string h = ekf.health();
-            if (!h.empty()) return fail(ev.t_s, h);
-          }
+          const std::string h = on_gnss(loop, ev, started);
+          if (!h.empty()) return fail(ev.t_s, h);
           break;
         }
         case EvType::Output: {
@@ -296,8 +326,8 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
   const std::string h = ekf.health();
   if (!h.empty()) return fail(ekf.nav().t_s, h);
   Event sum = make_event(ekf.nav().t_s, name, "summary");
-  sum.values = {{"gnss_updates", n_gnss}, {"gnss_rejected", n_gnss_gated}, {"lio_updates", n_lio},
-                {"zupt_updates", n_zupt}, {"heading_updates", n_heading},
+  sum.values = {{"gnss_updates", loop.n_gnss}, {"gnss_rejected", loop.n_gnss_gated}, {"lio_updates", loop.n_lio},
+                {"zupt_updates", n_zupt}, {"heading_updates", loop.n_heading},
                 {"gyro_bias_x_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.x() * kRadToDeg * 3600.0},
                 {"gyro_bias_y_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.y() * kRadToDeg * 3600.0},
                 {"gyro_bias_z_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.z() * kRadToDeg * 3600.0}};
