@@ -9,11 +9,20 @@ add_library(winta_app STATIC
   scenario_bindings.cpp
   monte_carlo.cpp
   world_assets.cpp
+  sensor_streams.cpp
+  simulate_streams.cpp
+  load_streams.cpp
+  method_runs.cpp
+  evaluate_methods.cpp
   run_pipeline.cpp
   run_outputs.cpp
   output_dir.cpp
   batch.cpp
   batch_summary.cpp
+  batch_commands.cpp
+  bench.cpp
+  exit_codes.cpp
+  export_run.cpp
   replay_description.cpp
   replay.cpp
   sweep.cpp
