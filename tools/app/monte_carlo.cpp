@@ -58,4 +58,12 @@ Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std
   return s;
 }
 
+BatchRun batch_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_index,
+                   std::uint64_t master_seed) {
+  BatchRun r;
+  r.seed = derive_run_seed(master_seed ? master_seed : base.monte_carlo.master_seed, run_index);
+  r.scenario = scenario_for_run(doc, base, r.seed);
+  return r;
+}
+
 }  // namespace winta::app

@@ -23,6 +23,15 @@ std::vector<SetOverride> draw_run_overrides(const Scenario& base, std::uint64_t 
 Scenario scenario_for_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_seed,
                           const std::vector<SetOverride>& fixed = {});
 
+// Run `run_index` of `winta mc` on `doc` (master seed `master_seed`, 0: the scenario's
+// monte_carlo.master_seed): its seed derive_run_seed(master, index) and its scenario with the draws.
+struct BatchRun {
+  Scenario scenario;
+  std::uint64_t seed = 0;
+};
+BatchRun batch_run(const ScenarioDocument& doc, const Scenario& base, std::uint64_t run_index,
+                   std::uint64_t master_seed = 0);
+
 // Whether override pointer `fixed` replaces a draw at `drawn` (same key or a key inside it).
 bool replaces_draw(const std::string& fixed, const std::string& drawn);
 

@@ -5,8 +5,6 @@
 #include <iostream>
 
 #include "app/monte_carlo.h"
-#include "core/random.h"
-
 #include "app/output_dir.h"
 #include "app/run_outputs.h"
 #include "app/run_pipeline.h"
@@ -47,10 +45,10 @@ void add_run_command(CLI::App& app, Action& action) {
     action = [a] {
       const app::ScenarioDocument doc = app::load_scenario_document(a->scenario, parse_sets(a->sets));
       const app::Scenario base = app::parse_scenario(doc);
-      std::uint64_t seed = a->has_seed ? a->seed : base.seed;
-      if (a->has_batch_run)
-        seed = derive_run_seed(a->master_seed ? a->master_seed : base.monte_carlo.master_seed, a->batch_run);
-      const app::Scenario s = a->has_batch_run ? app::scenario_for_run(doc, base, seed) : base;
+      const app::BatchRun b = a->has_batch_run ? app::batch_run(doc, base, a->batch_run, a->master_seed)
+                                               : app::BatchRun{base, a->has_seed ? a->seed : base.seed};
+      const app::Scenario& s = b.scenario;
+      const std::uint64_t seed = b.seed;
       app::prepare_output_dir(a->out, a->force ? app::OutDirMode::Force : app::OutDirMode::Fresh);
       const auto world = app::build_world_assets(s);
       const app::RunResult r = app::execute_run(s, *world, seed);
