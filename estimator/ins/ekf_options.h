@@ -3,7 +3,9 @@
 // Continuous-time IMU error model (see estimator/docs/math.md):
 //   gyro  w~ = (I + diag(s_g)) w + b_g + n_g,   n_g white, PSD = arw^2
 //   accel f~ = (I + diag(s_a)) f + b_a + n_a,   n_a white, PSD = vrw^2
-//   b_g, b_a, s_g, s_a: first-order Gauss-Markov, steady-state sigma, correlation time tau
+//   with estimate_accel_misalignment the accelerometer model is f~ = (I + diag(s_a) + M_a) f + b_a + n_a,
+//   M_a the six off-diagonal cross-axis terms m_a = (m_xy, m_xz, m_yx, m_yz, m_zx, m_zy)
+//   b_g, b_a, s_g, s_a, m_a: first-order Gauss-Markov, steady-state sigma, correlation time tau
 //   (driving PSD 2 sigma^2 / tau); tau <= 0 means random walk with PSD sigma^2 per second.
 // Optional GNSS position-error model (estimate_gnss_error): the reported variance sigma^2 of an
 // epoch is split into a first-order Gauss-Markov part (gnss_error_fraction * sigma^2, correlation
@@ -13,13 +15,15 @@
 
 namespace winta::est {
 
-// Offsets of the error-state blocks (3 components each). SG/SA exist only with scale factors.
+// Offsets of the error-state blocks (3 components each, MA: 6). SG/SA exist only with scale
+// factors, MA (accelerometer cross-axis misalignment) only with scale factors and misalignment.
 // The GNSS position-error block (optional) follows the last IMU block: EkfOptions::gnss_error_index().
-enum StateIndex : int { P_ID = 0, V_ID = 3, PHI_ID = 6, BG_ID = 9, BA_ID = 12, SG_ID = 15, SA_ID = 18 };
+enum StateIndex : int { P_ID = 0, V_ID = 3, PHI_ID = 6, BG_ID = 9, BA_ID = 12, SG_ID = 15, SA_ID = 18, MA_ID = 21 };
 inline constexpr int kStateDimBasic = 15;
 inline constexpr int kStateDimScale = 21;
+inline constexpr int kAccelMisalignmentDim = 6;                   // off-diagonal m_xy .. m_zy
 inline constexpr int kGnssErrorDim = 3;                           // N, E, D
-inline constexpr int kStateDimMax = kStateDimScale + kGnssErrorDim;  // 24
+inline constexpr int kStateDimMax = kStateDimScale + kAccelMisalignmentDim + kGnssErrorDim;  // 30
 
 struct EkfOptions {
   // --- process noise ---
@@ -32,7 +36,14 @@ struct EkfOptions {
   bool estimate_scale_factors = false;       // add s_g, s_a (21 states). Default false (15 states).
   double gyro_scale_sigma_ppm = 1000.0;      // scale-factor GM sigma and initial sigma [ppm]. Default 1000.
   double accel_scale_sigma_ppm = 1000.0;     // [ppm]. Default 1000.
-  double scale_tau_s = 3600.0;               // scale-factor correlation time [s]. Default 3600.
+  double scale_tau_s = 3600.0;               // scale-factor (and misalignment) correlation time [s]. Default 3600.
+  // Accelerometer cross-axis misalignment (6 states after s_a; needs estimate_scale_factors). An
+  // accelerometer triad rotated against the body by m about down makes every horizontal
+  // acceleration look rotated by m, so a GNSS/INS yaw learnt from accelerations is off by m: without
+  // the states the filter's yaw sigma shrinks below that floor (estimator/docs/math.md, "Heading
+  // consistency at speed").
+  bool estimate_accel_misalignment = false;  // add m_a (27 states + GNSS error). Default false.
+  double accel_misalignment_sigma_mrad = 1.0;  // its GM sigma and initial sigma [mrad]. Default 1.
 
   // --- GNSS position error (augmented state; estimator/docs/math.md "GNSS position-error state") ---
   // RTK residuals (multipath, atmosphere) stay correlated for tens of seconds; treating them as
@@ -56,7 +67,10 @@ struct EkfOptions {
   // Names every out-of-range field (empty = valid).
   std::vector<std::string> validate() const;
   // offset of the GNSS-error block (valid when estimate_gnss_error)
-  int gnss_error_index() const { return estimate_scale_factors ? kStateDimScale : kStateDimBasic; }
+  int gnss_error_index() const {
+    if (!estimate_scale_factors) return kStateDimBasic;
+    return kStateDimScale + (estimate_accel_misalignment ? kAccelMisalignmentDim : 0);
+  }
   int state_dim() const { return gnss_error_index() + (estimate_gnss_error ? kGnssErrorDim : 0); }
 };
 

@@ -1,6 +1,7 @@
 #include "estimator/ins/error_state_ekf.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -44,6 +45,9 @@ std::vector<std::string> EkfOptions::validate() const {
   positive(gyro_bias_sigma_deg_h, "gyro_bias_sigma_deg_h");
   positive(accel_bias_sigma_mg, "accel_bias_sigma_mg");
   positive(gyro_scale_sigma_ppm, "gyro_scale_sigma_ppm");
+  positive(accel_misalignment_sigma_mrad, "accel_misalignment_sigma_mrad");
+  if (estimate_accel_misalignment && !estimate_scale_factors)
+    bad.push_back("estimate_accel_misalignment needs estimate_scale_factors");
   positive(accel_scale_sigma_ppm, "accel_scale_sigma_ppm");
   nonneg(init_position_sigma_m, "init_position_sigma_m");
   positive(init_velocity_sigma_mps, "init_velocity_sigma_mps");
@@ -75,6 +79,8 @@ EkfMatrix initial_covariance(const EkfOptions& o, const Eigen::Vector3d& positio
       P(SA_ID + i, SA_ID + i) = std::pow(o.accel_scale_sigma_ppm * 1e-6, 2);
     }
   }
+  if (o.estimate_scale_factors && o.estimate_accel_misalignment)
+    for (int i = 0; i < kAccelMisalignmentDim; ++i) P(MA_ID + i, MA_ID + i) = std::pow(o.accel_misalignment_sigma_mrad * 1e-3, 2);
   P(PHI_ID, PHI_ID) = P(PHI_ID + 1, PHI_ID + 1) = rp * rp;
   P(PHI_ID + 2, PHI_ID + 2) = yaw * yaw;
   if (o.estimate_gnss_error) {
@@ -87,6 +93,28 @@ EkfMatrix initial_covariance(const EkfOptions& o, const Eigen::Vector3d& positio
     }
   }
   return P;
+}
+
+Eigen::Matrix3d accel_misalignment_matrix(const Eigen::Matrix<double, 6, 1>& m) {
+  Eigen::Matrix3d M;
+  M << 0.0, m[0], m[1], m[2], 0.0, m[3], m[4], m[5], 0.0;
+  return M;
+}
+
+Eigen::Matrix<double, 3, 6> accel_misalignment_jacobian(const Eigen::Vector3d& f) {
+  Eigen::Matrix<double, 3, 6> G = Eigen::Matrix<double, 3, 6>::Zero();
+  G(0, 0) = f.y(); G(0, 1) = f.z();
+  G(1, 2) = f.x(); G(1, 3) = f.z();
+  G(2, 4) = f.x(); G(2, 5) = f.y();
+  return G;
+}
+
+void couple_lever_arm_to_position(EkfMatrix& P, const Eigen::Vector3d& lever_n_m) {
+  const int n = static_cast<int>(P.rows());
+  EkfMatrix T = EkfMatrix::Identity(n, n);
+  T.block<3, 3>(P_ID, PHI_ID) = skew(lever_n_m);
+  P = T * P * T.transpose();
+  P = 0.5 * (P + P.transpose());
 }
 
 ErrorStateEkf::ErrorStateEkf(const LocalNedFrame& frame, const EkfOptions& options, const NavState& x0,
@@ -109,8 +137,15 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
   ImuSample s = raw;
   s.dtheta_b_rad = (raw.dtheta_b_rad - errors_.gyro_bias_b_rad_s * dt).cwiseQuotient(
       Eigen::Vector3d::Ones() + errors_.gyro_scale);
-  s.dvel_b_mps = (raw.dvel_b_mps - errors_.accel_bias_b_mps2 * dt).cwiseQuotient(
-      Eigen::Vector3d::Ones() + errors_.accel_scale);
+  if (has_misalignment()) {
+    // f~ = (I + diag(s_a) + M_a) f + b_a  =>  f = (I + diag(s_a) + M_a)^-1 (f~ - b_a)
+    const Eigen::Matrix3d T = Eigen::Matrix3d(Eigen::Vector3d(Eigen::Vector3d::Ones() + errors_.accel_scale).asDiagonal()) +
+                              accel_misalignment_matrix(errors_.accel_misalignment);
+    s.dvel_b_mps = T.lu().solve(raw.dvel_b_mps - errors_.accel_bias_b_mps2 * dt);
+  } else {
+    s.dvel_b_mps = (raw.dvel_b_mps - errors_.accel_bias_b_mps2 * dt).cwiseQuotient(
+        Eigen::Vector3d::Ones() + errors_.accel_scale);
+  }
 
   const NavState x0 = ins_.state();
   const Eigen::Matrix3d C = x0.q_n_b.toRotationMatrix();
@@ -152,6 +187,13 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
     qc.segment<3>(SG_ID).setConstant(gm_psd(options_.gyro_scale_sigma_ppm * 1e-6, options_.scale_tau_s));
     qc.segment<3>(SA_ID).setConstant(gm_psd(options_.accel_scale_sigma_ppm * 1e-6, options_.scale_tau_s));
   }
+  if (has_misalignment()) {
+    // d(dv)/dt = -C G(f) dm: the cross-axis terms act on the compensated specific force
+    F.block<3, kAccelMisalignmentDim>(V_ID, MA_ID) = -C * accel_misalignment_jacobian(last_f_b_mps2_);
+    F.block<kAccelMisalignmentDim, kAccelMisalignmentDim>(MA_ID, MA_ID) =
+        -gm_rate(options_.scale_tau_s) * Eigen::Matrix<double, kAccelMisalignmentDim, kAccelMisalignmentDim>::Identity();
+    qc.segment<kAccelMisalignmentDim>(MA_ID).setConstant(gm_psd(options_.accel_misalignment_sigma_mrad * 1e-3, options_.scale_tau_s));
+  }
   // GNSS-error block: decoupled from the rest of F, so it is discretised exactly (the closed form
   // of a first-order GM process): Phi = e^{-dt/tau} (written as dt F = Phi - 1 so the sparse product
   // below forms it) and Qd = sigma^2 (1 - Phi^2), added after the trapezoid (its qc is left 0).
@@ -163,12 +205,12 @@ void ErrorStateEkf::propagate(const ImuSample& raw) {
   }
 
   // discretisation: Phi = I + F dt, Qd = (Phi Qc Phi^T + Qc) dt / 2, P+ = Phi P Phi^T + Qd.
-  // F has at most 7 non-zeros per row, so Phi M = M + dt (F M) is formed row by row from F's
-  // non-zeros (n^2 per non-zero instead of n^3 per dense product: the EKF propagation was a
+  // F has at most 19 non-zeros per row (7 without misalignment), so Phi M = M + dt (F M) is formed
+  // row by row from F's non-zeros (n^2 per non-zero instead of n^3 per dense product: the EKF propagation was a
   // quarter of the estimators' time at 100 Hz x 6 filters per run).
   std::vector<std::pair<int, double>> nz_begin;  // (column, dt * F(i, column)) of all rows, flat
   std::vector<int> row_end(static_cast<std::size_t>(n));
-  nz_begin.reserve(static_cast<std::size_t>(8 * n));
+  nz_begin.reserve(static_cast<std::size_t>(20 * n));
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < n; ++k)
       if (F(i, k) != 0.0) nz_begin.emplace_back(k, dt * F(i, k));
@@ -296,6 +338,7 @@ void ErrorStateEkf::feedback(const EkfVector& dx) {
     errors_.gyro_scale += dx.segment<3>(SG_ID);
     errors_.accel_scale += dx.segment<3>(SA_ID);
   }
+  if (has_misalignment()) errors_.accel_misalignment += dx.segment<kAccelMisalignmentDim>(MA_ID);
   if (options_.estimate_gnss_error) gnss_error_n_m_ += dx.segment<3>(options_.gnss_error_index());
 }
 

@@ -26,7 +26,12 @@ struct ImuErrors {
   Eigen::Vector3d accel_bias_b_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_scale = Eigen::Vector3d::Zero();   // s_g [-]
   Eigen::Vector3d accel_scale = Eigen::Vector3d::Zero();  // s_a [-]
+  Eigen::Matrix<double, 6, 1> accel_misalignment = Eigen::Matrix<double, 6, 1>::Zero();  // m_a [-] (ekf_options.h)
 };
+
+// The off-diagonal matrix M_a of m = (m_xy, m_xz, m_yx, m_yz, m_zx, m_zy), and G(f) with M_a f = G(f) m.
+Eigen::Matrix3d accel_misalignment_matrix(const Eigen::Matrix<double, 6, 1>& m);
+Eigen::Matrix<double, 3, 6> accel_misalignment_jacobian(const Eigen::Vector3d& f);
 
 struct UpdateResult {
   bool applied = false;
@@ -76,6 +81,7 @@ class ErrorStateEkf {
 
  private:
   void feedback(const EkfVector& dx);
+  bool has_misalignment() const { return options_.estimate_scale_factors && options_.estimate_accel_misalignment; }
   void condition_covariance();
   void reset_gnss_error(const Eigen::Vector3d& sigma_gm_ned_m);
 
@@ -97,5 +103,12 @@ class ErrorStateEkf {
 // initialised from: dp0 = -(e_GM + e_white), so P(e_G) = f sigma^2 and P(dp, e_G) = -f sigma^2.
 EkfMatrix initial_covariance(const EkfOptions& options, const Eigen::Vector3d& position_sigma_m,
                              double yaw_sigma_rad);
+
+// A position initialised from an antenna fix, p = p_G - C l_b, carries the attitude error through
+// the lever arm: dp = dp_G + [(C l_b) x] phi. Applies that map T (identity but T(dp, phi) =
+// [l_n x]) to every block, P <- T P T^T, so that the antenna position keeps exactly the fix's
+// covariance and a later fix at the same place tells the filter nothing about its attitude.
+// Call it last, after every other block of P0 is set (it carries their correlations with phi).
+void couple_lever_arm_to_position(EkfMatrix& P, const Eigen::Vector3d& lever_n_m);
 
 }  // namespace winta::est

@@ -195,6 +195,8 @@ Initialization initialize_navigation(const LocalNedFrame& frame, const std::vect
   init.P0 = initial_covariance(e, pos_sigma, start.yaw_sigma_rad);
   if (st.found && o.init_gyro_bias)
     static_gyro_bias_covariance(frame, init.x0.q_n_b.toRotationMatrix(), st, ekf, init.P0);
+  // the position came from the antenna fix through the lever arm and the attitude estimate
+  couple_lever_arm_to_position(init.P0, init.x0.q_n_b.toRotationMatrix() * mounting.p_b_antenna_m);
   init.ok = true;
   return init;
 }

@@ -166,6 +166,93 @@ TEST(ErrorStateEkf, ScaleFactorStatesLearnAPlantedGyroScaleError) {
   EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(P).info(), Eigen::Success);
 }
 
+// The first position is the antenna fix minus C l_b, so its error carries the attitude error
+// through the lever arm. With P0 coupled accordingly, the antenna position has exactly the fix's
+// covariance, and a second fix at the same place (a vehicle at rest) cannot tell the filter its
+// yaw. Without the coupling the SUV's 0.3 m forward lever arm took a 5 deg yaw prior to 2.3 deg at
+// the second static epoch (seq003), while the true yaw error stayed N(0, 5 deg).
+TEST(ErrorStateEkf, FixAtTheInitialAntennaPositionCarriesNoYawInformation) {
+  const LocalNedFrame frame(kOrigin);
+  const EkfOptions o = basic();
+  NavState x0;
+  x0.q_n_b = quat_from_euler(0.0, 0.0, 0.7);
+  const Eigen::Vector3d l_b(0.3, 0.0, -1.25);
+  const Eigen::Vector3d l_n = x0.q_n_b * l_b;
+  const double sigma = 0.01, yaw_sigma = 5.0 * kDegToRad;
+  GnssSample g;
+  g.t_s = 0.0;
+  g.p_n_m = x0.p_n_m + l_n;
+  g.sigma_ned_m = Eigen::Vector3d::Constant(sigma);
+  g.status = GnssStatus::Fix;
+
+  EkfMatrix P0 = initial_covariance(o, Eigen::Vector3d::Constant(sigma), yaw_sigma);
+  const EkfMatrix P_uncoupled = P0;
+  couple_lever_arm_to_position(P0, l_n);
+  // the antenna position p + C l has the fix's covariance: H P0 H^T = sigma^2 I
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, 15);
+  H.block<3, 3>(0, P_ID) = Eigen::Matrix3d::Identity();
+  H.block<3, 3>(0, PHI_ID) = -skew(l_n);
+  const Eigen::MatrixXd S_ant = H * P0 * H.transpose();
+  EXPECT_LT((S_ant - sigma * sigma * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+  // the IMU position is wider by the lever arm's share of the attitude prior
+  const double widened = P0.block<3, 3>(P_ID, P_ID).trace() - P_uncoupled.block<3, 3>(P_ID, P_ID).trace();
+  EXPECT_GT(widened, 0.5 * std::pow(0.3 * yaw_sigma, 2));
+
+  ErrorStateEkf coupled(frame, o, x0, ImuErrors{}, P0);
+  ErrorStateEkf uncoupled(frame, o, x0, ImuErrors{}, P_uncoupled);
+  ASSERT_TRUE(coupled.update_gnss_position(g, l_b).applied);
+  ASSERT_TRUE(uncoupled.update_gnss_position(g, l_b).applied);
+  // a fix where the filter expects it halves the antenna variance and leaves the yaw alone
+  EXPECT_NEAR(std::sqrt(coupled.covariance()(PHI_ID + 2, PHI_ID + 2)), yaw_sigma, 1e-9 * yaw_sigma);
+  // the uncoupled P0 reads the same fix as yaw information (what the test guards against)
+  EXPECT_LT(std::sqrt(uncoupled.covariance()(PHI_ID + 2, PHI_ID + 2)), 0.6 * yaw_sigma);
+}
+
+// The accelerometer misalignment block: the error model's d(dv)/dm (F) must be the derivative of
+// the nominal compensation f = (I + diag(s) + M(m))^-1 (f~ - b). One propagation step from a P0
+// that holds only m's variance gives P(dv, m) = dt F(V, MA) var(m); a second filter whose estimate
+// is m + dm (the "true" sensor) ends the step with v differing by dt F(V, MA) dm.
+TEST(ErrorStateEkf, AccelMisalignmentErrorModelIsTheDerivativeOfTheCompensation) {
+  const LocalNedFrame frame(kOrigin);
+  EkfOptions o = basic();
+  o.estimate_scale_factors = true;
+  o.estimate_accel_misalignment = true;
+  ASSERT_EQ(o.state_dim(), 27);
+  NavState x0;
+  x0.q_n_b = quat_from_euler(0.05, -0.03, 1.1);
+  x0.v_n_mps = Eigen::Vector3d(6.0, -3.0, 0.1);
+  const double var_m = 1e-8, dt = 0.01;
+  EkfMatrix P0 = EkfMatrix::Zero(27, 27);
+  for (int i = 0; i < 6; ++i) P0(MA_ID + i, MA_ID + i) = var_m;
+  ImuSample s;
+  s.t_s = dt;
+  s.dt_s = dt;
+  s.dtheta_b_rad = Eigen::Vector3d(0.01, -0.02, 0.3) * dt;
+  s.dvel_b_mps = Eigen::Vector3d(1.5, -2.0, -9.7) * dt;
+  ErrorStateEkf ekf(frame, o, x0, ImuErrors{}, P0);
+  ekf.propagate(s);
+  const Eigen::Matrix<double, 3, 6> F_dt = ekf.covariance().block<3, 6>(V_ID, MA_ID) / var_m;
+  for (int j = 0; j < 6; ++j) {
+    ImuErrors e;
+    e.accel_misalignment[j] = 1e-5;  // the true sensor's m; the estimate stays 0
+    ErrorStateEkf truth(frame, o, x0, e, P0);
+    truth.propagate(s);
+    const Eigen::Vector3d dv = truth.nav().v_n_mps - ekf.nav().v_n_mps;
+    // the error model neglects the sculling rotation dtheta x d(dv) / 2 of the mechanization
+    // (as it does for the bias and scale-factor columns): a relative |dtheta| / 2 = 1.5e-3 here
+    const double tol = 0.5 * s.dtheta_b_rad.norm() + 1e-4;
+    EXPECT_LT((dv - F_dt.col(j) * 1e-5).norm(), tol * dv.norm()) << "column " << j;
+    EXPECT_GT((dv - F_dt.col(j) * 1e-5).norm(), 0.0);  // not the same expression twice
+    EXPECT_GT(dv.norm(), 1e-7) << "column " << j;
+  }
+  // and the misalignment states off leave the 21-state layout
+  o.estimate_accel_misalignment = false;
+  EXPECT_EQ(o.state_dim(), 21);
+  o.estimate_scale_factors = false;
+  o.estimate_accel_misalignment = true;
+  EXPECT_FALSE(o.validate().empty());
+}
+
 TEST(ErrorStateEkf, RejectsBadOptionsAndGatesOutliers) {
   const LocalNedFrame frame(kOrigin);
   EkfOptions bad = basic();

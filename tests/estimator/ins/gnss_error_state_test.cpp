@@ -60,7 +60,11 @@ TEST(GnssErrorState, LayoutAndValidation) {
   EXPECT_EQ(o.state_dim(), 18);
   o.estimate_scale_factors = true;
   EXPECT_EQ(o.gnss_error_index(), 21);
+  EXPECT_EQ(o.state_dim(), 24);
+  o.estimate_accel_misalignment = true;  // the six misalignment states come before e_G
+  EXPECT_EQ(o.gnss_error_index(), 27);
   EXPECT_EQ(o.state_dim(), kStateDimMax);
+  o.estimate_accel_misalignment = false;
   o.gnss_error_fraction = 1.0;  // no white part left: R = 0
   EXPECT_FALSE(o.validate().empty());
   o.gnss_error_fraction = 0.5;

@@ -29,14 +29,17 @@ struct Layout {
   std::string name;
   bool gnss_error;
   bool scale;
+  bool misalignment = false;
 };
 void PrintTo(const Layout& l, std::ostream* os) { *os << l.name; }
-const Layout kLayouts[] = {{"15 states", false, false}, {"18 states", true, false}, {"24 states", true, true}};
+const Layout kLayouts[] = {{"15 states", false, false}, {"18 states", true, false}, {"24 states", true, true},
+                          {"30 states", true, true, true}};
 
 EkfOptions options_for(const Layout& l) {
   EkfOptions o;
   o.estimate_gnss_error = l.gnss_error;
   o.estimate_scale_factors = l.scale;
+  o.estimate_accel_misalignment = l.misalignment;
   return o;
 }
 
@@ -59,6 +62,8 @@ EkfMatrix random_covariance(const EkfOptions& o, Rng& rng) {
     if (o.estimate_scale_factors) d[SG_ID + i] = d[SA_ID + i] = 1e-3;
     if (o.estimate_gnss_error) d[o.gnss_error_index() + i] = 0.05;
   }
+  if (o.estimate_accel_misalignment)
+    for (int i = 0; i < kAccelMisalignmentDim; ++i) d[MA_ID + i] = 1e-3;
   return d.asDiagonal() * corr * d.asDiagonal();
 }
 
