@@ -281,7 +281,10 @@ void bind_ekf(Binder& b, est::EkfOptions& o) {
   b.field("estimate_scale_factors", o.estimate_scale_factors, "21-state filter with scale factors");
   b.field("gyro_scale_sigma_ppm", o.gyro_scale_sigma_ppm, kPos, "gyro scale-factor sigma [ppm]");
   b.field("accel_scale_sigma_ppm", o.accel_scale_sigma_ppm, kPos, "accel scale-factor sigma [ppm]");
-  b.field("scale_tau_s", o.scale_tau_s, kPos, "scale-factor correlation time [s]");
+  b.field("scale_tau_s", o.scale_tau_s, kPos, "scale-factor (and misalignment) correlation time [s]");
+  b.field("estimate_accel_misalignment", o.estimate_accel_misalignment,
+          "6 accelerometer cross-axis misalignment states (needs estimate_scale_factors)");
+  b.field("accel_misalignment_sigma_mrad", o.accel_misalignment_sigma_mrad, kPos, "accel misalignment sigma [mrad]");
   b.field("estimate_gnss_error", o.estimate_gnss_error, "3 Gauss-Markov GNSS position-error states (N, E, D)");
   b.field("gnss_error_tau_s", o.gnss_error_tau_s, kPos, "GNSS-error correlation time [s]");
   b.field("gnss_error_fraction", o.gnss_error_fraction, between(0.01, 0.99), "correlated share of the reported GNSS variance [-]");
