@@ -21,6 +21,8 @@ fails if WinTA-GIL stops doing what it does AND if it suddenly does something el
                 one machine; the tolerance absorbs compiler/libm differences only)
   nees          mean heading NEES (dof 1) and position NEES (dof 3) inside the two-sided 99 %
                 chi-square bounds for the mean of n_runs independent runs  [seq002_short]
+  consistency   the same bounds on a short version of every paper analog (CONSISTENCY: building02,
+                street02, seq002 from scenarios/, seq001 and seq003 cut to 60 s)
 
 Usage: paper_stats.py --winta BIN --check NAME [--work DIR] [--set k=v]...
          [--regenerate-golden] [--make-reference --runs N --seed MASTER]
@@ -39,11 +41,22 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCEN = {"winta_helps": "street02_short", "winta_equal": "street02_short", "ablation": "street02_short",
-        "golden": "street02_short", "nees": "seq002_short"}
+        "golden": "street02_short", "nees": "seq002_short", "consistency": None}
+# the consistency check: a short version of every paper analog, (scenario, --set list, runs). The
+# street02 and seq002 batches are those of the golden and nees checks (shared under --reuse-batch);
+# seq001 and seq003 are the paper scenarios cut to 60 s with the four filters only.
+NEES_METHODS = ["gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"]
+PAPER_DIR = os.path.join(HERE, "..", "..", "scenarios", "paper")
+FILTERS = ["estimator.methods=" + json.dumps(NEES_METHODS, separators=(",", ":"))]
+CUT = ["duration_s=60"] + FILTERS
+CONSISTENCY = [("building02_short", FILTERS, 8), ("street02_short", [], 8), ("seq002_short", [], None),
+               (os.path.join(PAPER_DIR, "seq001.json"), CUT, 8), (os.path.join(PAPER_DIR, "seq003.json"), CUT, 8)]
 # extra --set per check (on top of the scenario file) and the run count of the CI batch
 LARGE_PRIOR = ["estimator.initial_heading_error_deg=60"]
-CHECK_SETS = {"winta_helps": LARGE_PRIOR, "ablation": LARGE_PRIOR, "winta_equal": [], "golden": [], "nees": []}
-CHECK_RUNS = {"winta_helps": 16, "winta_equal": 16, "ablation": 16, "golden": 8, "nees": None}
+CHECK_SETS = {"winta_helps": LARGE_PRIOR, "ablation": LARGE_PRIOR, "winta_equal": [], "golden": [], "nees": [],
+              "consistency": []}
+CHECK_RUNS = {"winta_helps": 16, "winta_equal": 16, "ablation": 16, "golden": 8, "nees": None,
+              "consistency": None}
 # what each check bands: (a, b, metric) is the paired difference a - b per run; (a, None, metric)
 # is a's own value per run (what WinTA-GIL does: how often it injects, how good and how honest
 # its windows are)
@@ -91,7 +104,9 @@ def run_batch(winta, scen, work, sets, runs=None, extra=(), reuse=False):
     runs) share the directory: with reuse, a batch already run there by the same command and the
     same binary (sha256 in batch_command.txt) is read instead of run again. A lock makes a second
     check started meanwhile (ctest -j) wait for the first one's batch."""
-    args = ["mc", os.path.join(HERE, "scenarios", scen + ".json"), "--threads", "2", "--force", "--quiet"]
+    path = scen if scen.endswith(".json") else os.path.join(HERE, "scenarios", scen + ".json")
+    args = ["mc", path, "--threads", "2", "--force", "--quiet"]
+    scen = os.path.splitext(os.path.basename(path))[0]
     if runs:
         args += ["--runs", str(runs)]
     args += list(extra)
@@ -259,11 +274,12 @@ def erfinv(y):
     return 0.5 * (lo + hi)
 
 
-def check_nees(S):
+def check_nees(S, label=""):
     # A run's time-mean NEES is treated as one chi-square(dof) draw per run (conservative: the time
-    # average has a smaller spread than one draw, so these bounds are wide, never too tight).
+    # average has a smaller spread than one draw, so these bounds are wide, never too tight; an error
+    # that is constant over the run, e.g. an unobservable misalignment, makes it exactly one draw).
     ok = True
-    for m in ["gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"]:
+    for m in NEES_METHODS:
         for k, dof in [("heading_nees_mean", 1), ("position_nees_mean", 3)]:
             s = stat(S, m, k)
             if not s:
@@ -273,8 +289,8 @@ def check_nees(S):
             n = s["n"]
             lo, hi = chi2_quantile(0.005, n * dof) / n, chi2_quantile(0.995, n * dof) / n
             inside = lo <= s["mean"] <= hi
-            print("%s %s.%s: mean %.3f, 99 %% bounds [%.3f, %.3f] (dof %d, n %d)"
-                  % ("PASS" if inside else "FAIL", m, k, s["mean"], lo, hi, dof, n))
+            print("%s %s%s.%s: mean %.3f, 99 %% bounds [%.3f, %.3f] (dof %d, n %d)"
+                  % ("PASS" if inside else "FAIL", label, m, k, s["mean"], lo, hi, dof, n))
             ok = ok and inside
     return ok
 
@@ -296,6 +312,13 @@ def main():
     sets = CHECK_SETS[a.check] + a.set
     runs = a.runs if a.make_reference else CHECK_RUNS[a.check]
     extra = ["--seed", str(a.seed)] if a.make_reference and a.seed is not None else []
+    if a.check == "consistency":
+        ok = True
+        for scen_c, sets_c, runs_c in CONSISTENCY:
+            S, _, _ = run_batch(a.winta, scen_c, work, sets_c + a.set, runs_c, extra, a.reuse_batch)
+            ok = check_nees(S, os.path.splitext(os.path.basename(scen_c))[0] + " ") and ok
+        print("RESULT", a.check, "PASS" if ok else "FAIL")
+        sys.exit(0 if ok else 1)
     S, cmd, run_dir = run_batch(a.winta, scen, work, sets, runs, extra, a.reuse_batch)
     if a.make_reference:
         if a.check not in PAIRS:
