@@ -12,6 +12,7 @@ add_library(winta_evaluation STATIC
   statistics.cpp
   wilcoxon.cpp
   chi_square.cpp
+  nees_epochs.cpp
   samplers.cpp
   sobol_indices.cpp
   run_record.cpp
