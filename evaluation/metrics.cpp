@@ -57,6 +57,101 @@ double recovery_jump_m(const Trajectory& est, const TruthTrajectory& truth, doub
   const Eigen::Vector3d d_gt = truth.interpolate(after->t_s).p_n_m - truth.interpolate(before->t_s).p_n_m;
   return (d_est - d_gt).norm();
 }
+
+// The three heading bounds of the convergence metrics and their key suffixes.
+struct ConvergenceLevel {
+  double deg;
+  const char* time_key;  // appended to a prefix ("" for the startup, "recovery_" ...)
+  const char* flag_key;
+};
+constexpr ConvergenceLevel kConvergenceLevels[] = {{0.1, "convergence_time_s", "converged"},
+                                                   {0.5, "convergence_time_0p5_s", "converged_0p5"},
+                                                   {1.0, "convergence_time_1_s", "converged_1"}};
+
+bool has_attitude_in(const std::vector<ErrorSample>& errors, double a, double b) {
+  return std::any_of(errors.begin(), errors.end(),
+                     [&](const ErrorSample& e) { return e.has_attitude && in_window(e.t_s, a, b); });
+}
+
+// Start of the first outage after t (+inf if none): where a window that began at t must stop.
+double next_outage_start(const std::vector<TimeWindow>& gaps, double t) {
+  for (const auto& w : gaps) {
+    if (w.first > t) return w.first;
+  }
+  return kInf;
+}
+
+// Window RMS pooled over the recoveries of one family of gaps (sorted, disjoint): each window is
+// [return + delay_s, return + delay_s + length_s), cut at the next gap.
+WindowRms pooled_recovery_rms(const std::vector<ErrorSample>& errors, const std::vector<TimeWindow>& gaps,
+                              double delay_s, double length_s) {
+  WindowRms pooled;
+  for (std::size_t k = 0; k < gaps.size(); ++k) {
+    if (!std::isfinite(gaps[k].second)) continue;
+    const double a = gaps[k].second + delay_s;
+    double b = a + length_s;
+    if (k + 1 < gaps.size()) b = std::min(b, gaps[k + 1].first);
+    if (!(b > a)) continue;
+    const WindowRms w = window_rms(errors, a, b);
+    pooled.position_m.sum_sq += w.position_m.sum_sq;
+    pooled.position_m.n += w.position_m.n;
+    pooled.heading_deg.sum_sq += w.heading_deg.sum_sq;
+    pooled.heading_deg.n += w.heading_deg.n;
+  }
+  return pooled;
+}
+
+void put_window(std::map<std::string, double>& v, const std::string& prefix, const WindowRms& w,
+                bool has_attitude) {
+  if (w.position_m.n == 0) return;
+  v[prefix + "position_rmse_m"] = w.position_m.value();
+  if (has_attitude) v[prefix + "heading_rmse_deg"] = w.heading_deg.value();
+}
+
+// Convergence after each return of one family of gaps, until the next gap or the end: the
+// slowest recovery per bound, NaN (flag 0) when any recovery never settled. Absent when no
+// recovery has attitude samples.
+void put_recovery_convergence(std::map<std::string, double>& v, const std::string& prefix,
+                              const std::vector<ErrorSample>& errors, const std::vector<TimeWindow>& gaps) {
+  for (const ConvergenceLevel& l : kConvergenceLevels) {
+    double slowest = 0.0;
+    bool any = false;
+    for (std::size_t k = 0; k < gaps.size(); ++k) {
+      const double t_return = gaps[k].second;
+      if (!std::isfinite(t_return)) continue;
+      const double end = k + 1 < gaps.size() ? gaps[k + 1].first : kInf;
+      if (!has_attitude_in(errors, t_return, end)) continue;
+      any = true;
+      const double t = convergence_time_s(errors, t_return, end, l.deg * kDegToRad);
+      slowest = std::isnan(t) || std::isnan(slowest) ? kNaN : std::max(slowest, t);
+    }
+    if (!any) return;
+    v[prefix + l.time_key] = slowest;
+    v[prefix + l.flag_key] = std::isnan(slowest) ? 0.0 : 1.0;
+  }
+}
+
+// The windows a method can act in (acting_delay_s after onset / return) and the convergence
+// after each GNSS return (see metrics.h).
+void put_acting_metrics(std::map<std::string, double>& v, const std::vector<ErrorSample>& errors,
+                        const EvaluationContext& ctx, const std::vector<TimeWindow>& outages,
+                        bool has_attitude) {
+  const EvaluationOptions& o = ctx.opts;
+  const double a = ctx.motion_onset_s + o.acting_delay_s;
+  const double b = std::min(a + o.startup_window_s, next_outage_start(outages, ctx.motion_onset_s));
+  if (b > a) put_window(v, "startup_acting_", window_rms(errors, a, b), has_attitude);
+  if (!outages.empty()) {
+    put_window(v, "recovery_acting_", pooled_recovery_rms(errors, outages, o.acting_delay_s, o.recovery_window_s),
+               has_attitude);
+    if (has_attitude) put_recovery_convergence(v, "recovery_", errors, outages);
+  }
+  if (!ctx.gnss_gaps_any_s.empty()) {
+    const std::vector<TimeWindow> gaps = merge_windows(ctx.gnss_gaps_any_s);
+    put_window(v, "recovery_first_epoch_acting_",
+               pooled_recovery_rms(errors, gaps, o.acting_delay_s, o.recovery_window_s), has_attitude);
+    if (has_attitude) put_recovery_convergence(v, "recovery_first_epoch_", errors, gaps);
+  }
+}
 }  // namespace
 
 std::vector<std::string> EvaluationOptions::validate() const {
@@ -66,6 +161,7 @@ std::vector<std::string> EvaluationOptions::validate() const {
   if (!(divergence_position_m > 0.0)) bad.push_back("divergence_position_m must be > 0");
   if (!(max_jump_gap_s > 0.0)) bad.push_back("max_jump_gap_s must be > 0");
   if (!(truth_tolerance_s >= 0.0)) bad.push_back("truth_tolerance_s must be >= 0");
+  if (!(std::isfinite(acting_delay_s) && acting_delay_s >= 0.0)) bad.push_back("acting_delay_s must be finite and >= 0");
   if (!(divergence.heading_bound_deg > 0.0)) bad.push_back("divergence.heading_bound_deg must be > 0");
   if (!(divergence.position_bound_m > 0.0)) bad.push_back("divergence.position_bound_m must be > 0");
   if (!(divergence.sigma_factor > 0.0)) bad.push_back("divergence.sigma_factor must be > 0");
@@ -176,11 +272,7 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
     for (const auto& w : outages) {
       if (w.first > onset) { conv_end = w.first; break; }
     }
-    const struct { double deg; const char* time_key; const char* flag_key; } levels[] = {
-        {0.1, "convergence_time_s", "converged"},
-        {0.5, "convergence_time_0p5_s", "converged_0p5"},
-        {1.0, "convergence_time_1_s", "converged_1"}};
-    for (const auto& l : levels) {
+    for (const ConvergenceLevel& l : kConvergenceLevels) {
       const double t = convergence_time_s(errors, onset, conv_end, l.deg * kDegToRad);
       v[l.time_key] = t;
       v[l.flag_key] = std::isnan(t) ? 0.0 : 1.0;
@@ -254,6 +346,8 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
       if (has_attitude) v["recovery_first_epoch_heading_rmse_deg"] = rec_heading.value();
     }
   }
+
+  put_acting_metrics(v, errors, ctx, outages, has_attitude);
 
   // divergence: lost track without knowing it (divergence.h); the run's metrics stay as they are
   {

@@ -9,7 +9,15 @@
 //   recovery_first_epoch_heading_rmse_deg, recovery_first_epoch_position_rmse_m (the recovery
 //     windows from the first usable epoch of any status back; the recovery_* above start at the
 //     first epoch at evaluation.outage_min_status, FIX by default)
-//   convergence_time_s / _0p5_s / _1_s and converged / converged_0p5 / converged_1 (0/1)
+//   startup_acting_heading_rmse_deg, startup_acting_position_rmse_m, recovery_acting_*,
+//     recovery_first_epoch_acting_*: the same windows started acting_delay_s later (the span a
+//     method needs before it can act), same lengths, still cut at the next outage
+//   convergence_time_s / _0p5_s / _1_s and converged / converged_0p5 / converged_1 (0/1):
+//     from motion onset until the first outage begins
+//   recovery_convergence_time_s / _0p5_s / _1_s, recovery_converged / _0p5 / _1 (0/1), and the
+//     recovery_first_epoch_ twins: from GNSS return (first FIX / first epoch back) until the next
+//     outage begins or the estimate ends; the slowest recovery of the run, NaN (converged 0) if
+//     any recovery never settled
 //   heading_nees_mean, position_nees_mean (only if the trajectory carries covariances)
 //   outage_max_drift_m, outage_rms_drift_m (3-D position error during outages)
 //   diverged, heading_diverged, position_diverged (0/1) and heading_diverged_at_s,
@@ -43,7 +51,9 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
                               const TruthTrajectory& truth, const EvaluationContext& ctx);
 
 // Time (relative to onset_s) from which |heading error| stays below threshold_rad up to
-// (excluding) end_s; NaN if the last sample before end_s is still above. 0 if always below.
+// (excluding) end_s: the time of the first sample after the last one at or above the bound
+// (a non-finite sample counts as above). 0 if always below; NaN if the last sample before end_s
+// is still above or there is no attitude sample in [onset_s, end_s).
 double convergence_time_s(const std::vector<ErrorSample>& errors, double onset_s, double end_s,
                           double threshold_rad);
 

@@ -318,3 +318,117 @@ TEST(Metrics, RecoveryFromTheFirstEpochBackAndFromTheFirstFix) {
 
 }  // namespace
 }  // namespace winta::eval
+
+namespace winta::eval {
+namespace {
+
+// Onset 5 s, a FIX outage [30, 50) with a FLOAT solution back from 45 s. Heading error 3 deg
+// before 15 s, 1 deg in [15, 25), 2 deg in [50, 60), 0.4 deg in [60, 70), 0 elsewhere.
+EvaluationContext acting_context() {
+  EvaluationContext ctx;
+  ctx.motion_onset_s = 5.0;
+  ctx.opts.startup_window_s = 20.0;
+  ctx.opts.recovery_window_s = 30.0;
+  ctx.opts.acting_delay_s = 10.0;
+  ctx.gnss_outages_s = {{30.0, 50.0}};
+  ctx.gnss_gaps_any_s = {{30.0, 45.0}};
+  return ctx;
+}
+double acting_error_deg(double t) {
+  if (t < 15.0) return 3.0;
+  if (t < 25.0) return 1.0;
+  if (t >= 50.0 && t < 60.0) return 2.0;
+  if (t >= 60.0 && t < 70.0) return 0.4;
+  return 0.0;
+}
+
+TEST(Metrics, ActingWindowsStartTheStatedDelayAfterOnsetAndAfterEachReturn) {
+  const TruthTrajectory truth = make_truth();
+  const EvaluationContext ctx = acting_context();
+  const MethodMetrics m = evaluate_trajectory(make_est(truth, kZeroP, acting_error_deg), truth, ctx);
+  // startup [5, 25): 80 samples at 3 deg, 80 at 1 deg; acting startup [15, 35) cut at the
+  // outage start 30: 80 samples at 1 deg out of 120
+  EXPECT_NEAR(m.values.at("startup_heading_rmse_deg"), std::sqrt((80 * 9.0 + 80 * 1.0) / 160.0), 1e-9);
+  EXPECT_NEAR(m.values.at("startup_acting_heading_rmse_deg"), std::sqrt(80.0 / 120.0), 1e-9);
+  EXPECT_NEAR(m.values.at("startup_acting_position_rmse_m"), 0.0, 1e-9);
+  // first FIX back at 50: recovery [50, 80), acting [60, 90) = 80 samples at 0.4 deg of 240
+  EXPECT_NEAR(m.values.at("recovery_heading_rmse_deg"), std::sqrt((80 * 4.0 + 80 * 0.16) / 240.0), 1e-9);
+  EXPECT_NEAR(m.values.at("recovery_acting_heading_rmse_deg"), 0.4 * std::sqrt(80.0 / 240.0), 1e-9);
+  // first epoch back at 45: acting [55, 85) = 40 samples at 2 deg, 80 at 0.4 deg, of 240
+  EXPECT_NEAR(m.values.at("recovery_first_epoch_acting_heading_rmse_deg"),
+              std::sqrt((40 * 4.0 + 80 * 0.16) / 240.0), 1e-9);
+  // delay 0: the acting windows are the plain ones (startup is then also cut at the outage,
+  // which [5, 25) never reaches)
+  EvaluationContext zero = ctx;
+  zero.opts.acting_delay_s = 0.0;
+  const MethodMetrics z = evaluate_trajectory(make_est(truth, kZeroP, acting_error_deg), truth, zero);
+  EXPECT_EQ(z.values.at("startup_acting_heading_rmse_deg"), z.values.at("startup_heading_rmse_deg"));
+  EXPECT_EQ(z.values.at("recovery_acting_heading_rmse_deg"), z.values.at("recovery_heading_rmse_deg"));
+  EXPECT_EQ(z.values.at("recovery_first_epoch_acting_heading_rmse_deg"),
+            z.values.at("recovery_first_epoch_heading_rmse_deg"));
+}
+
+TEST(Metrics, RecoveryConvergenceFromTheFirstFixAndFromTheFirstEpochBack) {
+  const TruthTrajectory truth = make_truth();
+  const EvaluationContext ctx = acting_context();
+  const MethodMetrics m = evaluate_trajectory(make_est(truth, kZeroP, acting_error_deg), truth, ctx);
+  // the last sample >= 1 deg and >= 0.5 deg is 59.875, >= 0.1 deg is 69.875
+  EXPECT_NEAR(m.values.at("recovery_convergence_time_1_s"), 60.0 - 50.0, 1e-12);
+  EXPECT_NEAR(m.values.at("recovery_convergence_time_0p5_s"), 60.0 - 50.0, 1e-12);
+  EXPECT_NEAR(m.values.at("recovery_convergence_time_s"), 70.0 - 50.0, 1e-12);
+  EXPECT_EQ(m.values.at("recovery_converged"), 1.0);
+  EXPECT_NEAR(m.values.at("recovery_first_epoch_convergence_time_1_s"), 60.0 - 45.0, 1e-12);
+  EXPECT_NEAR(m.values.at("recovery_first_epoch_convergence_time_s"), 70.0 - 45.0, 1e-12);
+  // the startup convergence is unchanged by all this: settled at 25 s, before the outage
+  EXPECT_NEAR(m.values.at("convergence_time_s"), 25.0 - 5.0, 1e-12);
+
+  // 0.2 deg from 95 s to the end: never settles below 0.1 deg, still below 0.5 deg
+  const auto late = [](double t) { return t >= 95.0 ? 0.2 : acting_error_deg(t); };
+  const MethodMetrics n = evaluate_trajectory(make_est(truth, kZeroP, late), truth, ctx);
+  EXPECT_TRUE(std::isnan(n.values.at("recovery_convergence_time_s")));
+  EXPECT_EQ(n.values.at("recovery_converged"), 0.0);
+  EXPECT_EQ(n.values.at("recovery_converged_0p5"), 1.0);
+  EXPECT_NEAR(n.values.at("recovery_convergence_time_0p5_s"), 10.0, 1e-12);
+
+  // no outage: absent
+  EvaluationContext none;
+  none.motion_onset_s = 5.0;
+  const MethodMetrics a = evaluate_trajectory(make_est(truth, kZeroP, acting_error_deg), truth, none);
+  EXPECT_EQ(a.values.count("recovery_convergence_time_s"), 0u);
+  EXPECT_EQ(a.values.count("recovery_acting_heading_rmse_deg"), 0u);
+  EXPECT_EQ(a.values.count("recovery_first_epoch_convergence_time_s"), 0u);
+}
+
+TEST(Metrics, RecoveryConvergenceIsTheSlowestRecoveryAndStopsAtTheNextOutage) {
+  const TruthTrajectory truth = make_truth();
+  EvaluationContext ctx;
+  ctx.gnss_outages_s = {{60.0, 70.0}, {20.0, 30.0}};  // any order
+  // 1.5 deg for 5 s after the first return, 5 deg inside the second outage (not part of the
+  // first recovery), 1.5 deg for 12 s after the second return
+  const auto err = [](double t) {
+    if (t >= 30.0 && t < 35.0) return 1.5;
+    if (t >= 60.0 && t < 70.0) return 5.0;
+    if (t >= 70.0 && t < 82.0) return 1.5;
+    return 0.0;
+  };
+  const MethodMetrics m = evaluate_trajectory(make_est(truth, kZeroP, err), truth, ctx);
+  EXPECT_NEAR(m.values.at("recovery_convergence_time_1_s"), 12.0, 1e-12);
+  EXPECT_NEAR(m.values.at("recovery_convergence_time_s"), 12.0, 1e-12);
+  // only the first recovery: 5 s
+  ctx.gnss_outages_s = {{20.0, 30.0}, {60.0, std::numeric_limits<double>::infinity()}};
+  const MethodMetrics f = evaluate_trajectory(make_est(truth, kZeroP, err), truth, ctx);
+  EXPECT_NEAR(f.values.at("recovery_convergence_time_1_s"), 5.0, 1e-12);
+}
+
+TEST(Metrics, ActingDelayOutsideItsRangeIsNamed) {
+  EvaluationOptions o;
+  o.acting_delay_s = -1.0;
+  const std::vector<std::string> bad = o.validate();
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_NE(bad[0].find("acting_delay_s"), std::string::npos);
+  o.acting_delay_s = 0.0;
+  EXPECT_TRUE(o.validate().empty());
+}
+
+}  // namespace
+}  // namespace winta::eval
