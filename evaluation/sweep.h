@@ -40,7 +40,8 @@ struct SweepOptions {
   // metrics tabulated and analysed; empty = every metric found (default: the headline metrics)
   std::vector<std::string> metrics = {"heading_rmse_deg", "position_rmse_m", "startup_heading_rmse_deg",
                                       "recovery_heading_rmse_deg", "recovery_position_rmse_m",
-                                      "convergence_time_s"};
+                                      "convergence_time_s", "startup_acting_heading_rmse_deg",
+                                      "recovery_acting_heading_rmse_deg"};
   // paired differences a - b per point (pairs whose methods are absent are skipped)
   std::vector<std::pair<std::string, std::string>> pairs = {
       {"winta_gil", "baseline"}, {"winta_gil_consistent", "baseline"},

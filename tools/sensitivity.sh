@@ -47,19 +47,16 @@ TUNNEL=scenarios/stress/tunnel_degenerate.json
 # factor table: name | scenario | title | winta sweep arguments (params and --set), one line each.
 # Runs that must last longer than street02's 110 s get a longer street and duration, the same at
 # every level of the factor so that the levels stay comparable with each other.
+# Ordered by what the conclusions rest on: the heading prior, the Baseline design, GNSS rate x N
+# and outage length first, the Sobol row after the IMU grade, then the factors whose effect the
+# earlier 8-run pass found small; a budget-cut run drops from the end.
 FACTORS=(
   "heading_prior|$SCENARIO|initial heading error sigma [deg]|--param estimator.initial_heading_error_deg=1,5,20,60,120,180"
-  "gnss_rate_window|$SCENARIO|GNSS rate [Hz] x window N [epochs]|--param gnss.rate_hz=1,5,10 --param estimator.winta.window_size=3,5,10,20"
-  "speed|$SCENARIO|cruise speed [m/s] (500 m street so the fastest run still drives for 110 s)|--param route.cruise_speed_mps=0.5,1,1.5,2.5,4 --set world.street_length_m=500"
-  "imu_preset|$SCENARIO|IMU grade (the EKF noise tuning stays the ADIS16465 one)|--param imu.preset=ideal,navigation,hg4930,adis16465,bmi088"
-  "static_start|$SCENARIO|static start [s] (0: no standstill, gyro bias not removed)|--param route.static_start_s=0,5"
-  "outage_length|$SCENARIO|GNSS outage length [s] (380 s run on a 700 m street)|--param gnss.outages.0.duration_s=10,30,100,300 --set duration_s=380 --set world.street_length_m=700"
-  "sigma0|$SCENARIO|sigma_0 of Eq. 12 [rad/m]|--param estimator.winta.sigma0_rad_per_m=0.05,0.1,0.2,0.5,1"
-  "gate_ratio|$SCENARIO|informativeness gate ratio of winta_gil_consistent (0 = gate off)|--param estimator.winta_consistent.informative_sigma_ratio=0,0.5,0.8,1,2"
-  "range_noise|$SCENARIO|LiDAR range noise sigma [m]|--param lidar.range_sigma_m=0.01,0.02,0.05,0.1,0.2"
-  "tunnel_range_noise|$TUNNEL|LiDAR range noise sigma [m] in a 300 m featureless tunnel (degenerate LIO)|--param lidar.range_sigma_m=0.02,0.05,0.1"
   "baseline_fusion|$SCENARIO|initial heading error sigma [deg] x Baseline LIO fusion|--param estimator.initial_heading_error_deg=5,60 --param estimator.baseline.lio_fusion=velocity,pose"
-  "multipath_rate|$SCENARIO|multipath burst rate [1/min] (bursts flagged FIX)|--param gnss.multipath_rate_per_min=0,0.5,1,2,5"
+  "gnss_rate_window|$SCENARIO|GNSS rate [Hz] x window N [epochs]|--param gnss.rate_hz=1,5,10 --param estimator.winta.window_size=3,5,10,20"
+  "outage_length|$SCENARIO|GNSS outage length [s] (380 s run on a 700 m street)|--param gnss.outages.0.duration_s=10,30,100,300 --set duration_s=380 --set world.street_length_m=700"
+  "static_start|$SCENARIO|static start [s] (0: no standstill, gyro bias not removed)|--param route.static_start_s=0,5"
+  "imu_preset|$SCENARIO|IMU grade (the EKF noise tuning stays the ADIS16465 one)|--param imu.preset=ideal,navigation,hg4930,adis16465,bmi088"
 )
 # The global analysis: six factors sampled jointly (Saltelli design on a Sobol sequence); ranges
 # are uniform, lists are levels drawn with equal probability, integer keys draw integers. Its
@@ -70,6 +67,14 @@ SOBOL="sobol|$SCENARIO|Sobol/Saltelli over six factors (180 s run on a 400 m str
 --param imu.preset=hg4930,adis16465,bmi088 --param gnss.outages.0.duration_s=10:100 --param lidar.range_sigma_m=0.01:0.1 \
 --set duration_s=180 --set world.street_length_m=400"
 FACTORS+=("$SOBOL")
+FACTORS+=(
+  "sigma0|$SCENARIO|sigma_0 of Eq. 12 [rad/m]|--param estimator.winta.sigma0_rad_per_m=0.05,0.2,1"
+  "multipath_rate|$SCENARIO|multipath burst rate [1/min] (bursts flagged FIX)|--param gnss.multipath_rate_per_min=0,1,5"
+  "range_noise|$SCENARIO|LiDAR range noise sigma [m]|--param lidar.range_sigma_m=0.01,0.05,0.2"
+  "tunnel_range_noise|$TUNNEL|LiDAR range noise sigma [m] in a 300 m featureless tunnel (degenerate LIO)|--param lidar.range_sigma_m=0.02,0.05,0.1"
+  "speed|$SCENARIO|cruise speed [m/s] (500 m street so the fastest run still drives for 110 s)|--param route.cruise_speed_mps=0.5,1.5,4 --set world.street_length_m=500"
+  "gate_ratio|$SCENARIO|informativeness gate ratio of winta_gil_consistent (0 = gate off)|--param estimator.winta_consistent.informative_sigma_ratio=0,1,2"
+)
 
 field() { local IFS='|'; read -r -a f <<<"$1"; echo "${f[$2]}"; }
 
