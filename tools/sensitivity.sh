@@ -130,11 +130,20 @@ for row in "${FACTORS[@]}"; do
   end=$(date +%s)
   rm -f "$dir.resume.log"
   # what the report states per row: scenario file, title, the exact command, wall time
-  "$PYTHON" - "$dir/factor.json" "$name" "$scen" "$title" "$((end - start))" "$THREADS" "${cmd[@]}" <<'EOF'
-import json, sys
-out, name, scen, title, wall, threads = sys.argv[1:7]
+  # and the wall time of each point: a point ends when its summary.json is written; a point whose
+  # runs.jsonl is older than this invocation was finished before a resume (null: not measured here)
+  "$PYTHON" - "$dir/factor.json" "$name" "$scen" "$title" "$((end - start))" "$THREADS" "$start" "${cmd[@]}" <<'EOF'
+import json, os, sys
+out, name, scen, title, wall, threads, start = sys.argv[1:8]
+pts = os.path.join(os.path.dirname(out), "points")
+walls, prev = [], float(start)
+for k in sorted((int(d) for d in os.listdir(pts) if d.isdigit())):
+    summ, runs = os.path.join(pts, str(k), "summary.json"), os.path.join(pts, str(k), "runs.jsonl")
+    t = os.path.getmtime(summ)
+    walls.append(round(t - prev, 1) if os.path.getmtime(runs) >= float(start) else None)
+    prev = t
 json.dump({"factor": name, "scenario_file": scen, "title": title, "wall_s": int(wall), "threads": int(threads),
-           "command": sys.argv[7:]}, open(out, "w"), indent=2)
+           "point_wall_s": walls, "command": sys.argv[8:]}, open(out, "w"), indent=2)
 EOF
   echo "   $((end - start)) s"
 done

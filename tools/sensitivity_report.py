@@ -39,8 +39,20 @@ except ImportError:  # pragma: no cover - Debian 12 python3-scipy is optional
 
 VARIANTS = ["winta_gil", "winta_gil_consistent"]
 REFERENCES = ["baseline", "gnss_ins"]
-# heading metrics the study is about: whole run, startup span, recovery span(s)
-METRIC_ORDER = ["heading_rmse_deg", "startup_heading_rmse_deg", "recovery_heading_rmse_deg"]
+# heading metrics the study is about: whole run, startup span, recovery span(s); the *_acting_*
+# spans start evaluation.acting_delay_s (10 s) later, when a WinTA-GIL window can exist at all
+METRIC_ORDER = ["heading_rmse_deg", "startup_heading_rmse_deg", "startup_acting_heading_rmse_deg",
+                "recovery_heading_rmse_deg", "recovery_acting_heading_rmse_deg",
+                "recovery_first_epoch_heading_rmse_deg", "recovery_first_epoch_acting_heading_rmse_deg"]
+# the ones drawn per factor, summarised in the one-glance figure and tabulated in README.md
+HEADLINE = ["heading_rmse_deg", "startup_acting_heading_rmse_deg", "recovery_heading_rmse_deg",
+            "recovery_acting_heading_rmse_deg"]
+# convergence: the time after which |heading error| stays below the bound (evaluation/metrics.h);
+# NaN = never, so these are tabulated as "converged k/n, median time", never as paired means
+CONVERGENCE = [("convergence_time_1_s", "startup 1°"), ("convergence_time_0p5_s", "startup 0.5°"),
+               ("convergence_time_s", "startup 0.1°"), ("recovery_convergence_time_1_s", "recovery 1°"),
+               ("recovery_convergence_time_0p5_s", "recovery 0.5°"), ("recovery_convergence_time_s", "recovery 0.1°")]
+CONVERGENCE_METHODS = ["baseline", "winta_gil", "winta_gil_consistent", "gnss_ins"]
 BOOT = 2000
 LEVEL = 0.95
 
@@ -69,6 +81,22 @@ def value(run, method, metric):
         return None
     v = m.get(metric)
     return float(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+
+
+def convergence_cell(runs, method, metric):
+    """'median s (k/n)': median time over the k runs that converged, of the n where it applies."""
+    n, t = 0, []
+    for r in runs:
+        m = r.get("methods", {}).get(method)
+        if not m or m.get("failed", 0) == 1 or metric not in m:
+            continue
+        n += 1
+        v = m[metric]
+        if isinstance(v, (int, float)) and math.isfinite(v):
+            t.append(float(v))
+    if n == 0:
+        return None
+    return {"n": n, "k": len(t), "median": float(np.median(t)) if t else math.nan}
 
 
 def bootstrap_ci(d, seed):
@@ -234,10 +262,33 @@ def factor_markdown(f):
                     f.point_label(p), a, b, r["n"], fmt(r["mean_a"]), fmt(r["mean_b"]), fmt(r["mean_diff"]),
                     fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
         out.append("")
+    out += convergence_markdown(f)
     out += decisions_markdown(f)
     if f.kind == "sampled":
         out += sobol_markdown(f)
     return "\n".join(out) + "\n"
+
+
+def convergence_markdown(f):
+    """Per point and method: median convergence time over the runs that converged (k of n)."""
+    keys = [(k, t) for k, t in CONVERGENCE if any(k in m for p in f.points for r in p["runs"]
+                                                 for m in r.get("methods", {}).values())]
+    methods = [m for m in CONVERGENCE_METHODS if m in f.methods]
+    if not keys or not methods:
+        return []
+    out = ["## Heading convergence: median time [s] over the runs that converged (converged / runs)", "",
+           "Startup: from motion onset until the first outage begins; recovery: from the first FIX back until the "
+           "next outage or the end, the slowest recovery of a run. A run that never stays below the bound counts "
+           "in the runs, not in the median.", "",
+           "| point | method | " + " | ".join(t for _, t in keys) + " |", "|---|---|" + "---|" * len(keys)]
+    for p in f.points:
+        for m in methods:
+            cells = []
+            for k, _ in keys:
+                c = convergence_cell(p["runs"], m, k)
+                cells.append("--" if not c else "%s (%d/%d)" % (fmt(c["median"]), c["k"], c["n"]))
+            out.append("| %s | %s | %s |" % (f.point_label(p), m, " | ".join(cells)))
+    return out + [""]
 
 
 def decisions_markdown(f):
@@ -379,7 +430,7 @@ def fig_sobol(f, k):
 
 def fig_summary(factors, out_dir):
     """Rows: every level of every grid factor; columns: variant x metric vs baseline; colour: verdict."""
-    cols = [(a, k) for k in METRIC_ORDER for a in VARIANTS]
+    cols = [(a, k) for k in HEADLINE for a in VARIANTS]
     cols = [c for c in cols if any((c[0], "baseline") in f.pairs and c[1] in f.metrics for f in factors)]
     rows = [(f, p) for f in factors if f.kind == "grid" for p in f.points]
     if not rows or not cols:
@@ -400,6 +451,52 @@ def fig_summary(factors, out_dir):
     return True
 
 
+README_METRICS = ["startup_acting_heading_rmse_deg", "recovery_heading_rmse_deg", "recovery_acting_heading_rmse_deg"]
+
+
+def diff_cell(r):
+    return "--" if not r else "%s [%s, %s] p=%s %s" % (fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]),
+                                                       fmt(r["p"], 2), r["verdict"])
+
+
+def factor_readme_table(f):
+    """Per point and headline metric: the Baseline's mean, both variants' paired differences to it
+    (paper mode and consistent side by side), gnss_ins's mean, runs; then the figures."""
+    scen, runs, seed, _ = f.conditions()
+    metrics = [k for k in README_METRICS if k in f.metrics]
+    if not metrics:
+        return []
+    walls = f.meta.get("point_wall_s") or []
+    lines = ["## %s (%s, %s runs per point, seed %s)" % (f.name, scen, runs, seed), ""]
+    if f.meta.get("title"):
+        lines += [f.meta["title"] + ".", ""]
+    lines += ["| point | metric [deg] | baseline | winta_gil - baseline | winta_gil_consistent - baseline | gnss_ins | n |"
+              " wall [s] |", "|---|---|---|---|---|---|---|---|"]
+    for p in f.points:
+        wall = walls[p["index"]] if p["index"] < len(walls) and walls[p["index"]] is not None else None
+        for j, k in enumerate(metrics):
+            a = f.results.get((p["index"], "winta_gil", "baseline", k))
+            c = f.results.get((p["index"], "winta_gil_consistent", "baseline", k))
+            g = f.results.get((p["index"], "winta_gil", "gnss_ins", k))
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                f.point_label(p) if j == 0 else "", k.replace("_heading_rmse_deg", ""),
+                fmt(a["mean_b"]) if a else "--", diff_cell(a), diff_cell(c), fmt(g["mean_b"]) if g else "--",
+                a["n"] if a else "--", ("%.0f" % wall) if (j == 0 and wall is not None) else ""))
+    lines += ["", "Columns: the mean over the runs (baseline, gnss_ins) and the mean paired difference [95 %% CI] "
+              "with Wilcoxon p; all metrics, the gnss_ins pairs, convergence and the WinTA-GIL decisions: "
+              "[%s/sensitivity.md](%s/sensitivity.md)." % (f.name, f.name), ""]
+    for k in ("recovery_acting_heading_rmse_deg", "recovery_heading_rmse_deg"):
+        if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
+            lines += ["![%s](%s/paired_%s.png)" % (f.name, f.name, k), ""]
+            break
+        if len(f.params) == 2 and os.path.exists(os.path.join(f.dir, "heatmap_%s_winta_gil_vs_baseline.png" % k)):
+            for a in VARIANTS:
+                if os.path.exists(os.path.join(f.dir, "heatmap_%s_%s_vs_baseline.png" % (k, a))):
+                    lines += ["![%s %s](%s/heatmap_%s_%s_vs_baseline.png)" % (f.name, a, f.name, k, a), ""]
+            break
+    return lines
+
+
 def readme(factors, out_dir, summary_made):
     lines = ["# Sensitivity study (issue 15)", "",
              "Generated by `tools/sensitivity_report.py` from the sweeps of `tools/sensitivity.sh`; do not edit by hand.",
@@ -407,7 +504,12 @@ def readme(factors, out_dir, summary_made):
              "Every point of a factor is a Monte-Carlo batch with common random numbers: run i has the same seed at "
              "every point, so the differences are paired run by run (A - B, negative = A has the lower heading "
              "error). Cells: mean difference [95 % bootstrap CI], Wilcoxon signed-rank p; better / worse when the "
-             "CI excludes 0.", ""]
+             "CI excludes 0.", "",
+             "Windows (evaluation/README.md): `startup` = the first 20 s after motion onset; `startup_acting` = "
+             "the 20 s from onset + 10 s (`evaluation.acting_delay_s`: a 1 Hz, N = 10 window cannot exist "
+             "earlier), cut at the outage; `recovery` = the 30 s from the first FIX back; `recovery_acting` = the "
+             "30 s from the first FIX back + 10 s; `recovery_first_epoch*` = the same from the first epoch of any "
+             "status back.", ""]
     walls = [f.meta.get("wall_s") for f in factors if isinstance(f.meta.get("wall_s"), int)]
     if walls:
         threads = sorted({f.meta.get("threads") for f in factors if f.meta.get("threads")})
@@ -428,28 +530,7 @@ def readme(factors, out_dir, summary_made):
     for f in factors:
         if f.kind != "grid":
             continue
-        k = "recovery_heading_rmse_deg" if "recovery_heading_rmse_deg" in f.metrics else (f.metrics or [None])[0]
-        if not k:
-            continue
-        scen, runs, seed, _ = f.conditions()
-        lines += ["## %s (%s, %s runs, seed %s)" % (f.name, scen, runs, seed), "",
-                  "| point | " + " | ".join("%s - %s" % ab for ab in f.pairs) + " |",
-                  "|---|" + "---|" * len(f.pairs)]
-        for p in f.points:
-            cells = []
-            for a, b in f.pairs:
-                r = f.results.get((p["index"], a, b, k))
-                cells.append("--" if not r else "%s [%s, %s] p=%s %s" % (
-                    fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
-            lines.append("| %s | %s |" % (f.point_label(p), " | ".join(cells)))
-        lines += ["", "Metric: `%s` [deg]; all metrics and figures: [%s/sensitivity.md](%s/sensitivity.md)." %
-                  (k, f.name, f.name), ""]
-        if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
-            lines += ["![%s](%s/paired_%s.png)" % (f.name, f.name, k), ""]
-        elif len(f.params) == 2:
-            for a, b in f.pairs:
-                if b == "baseline" and os.path.exists(os.path.join(f.dir, "heatmap_%s_%s_vs_%s.png" % (k, a, b))):
-                    lines += ["![%s %s](%s/heatmap_%s_%s_vs_%s.png)" % (f.name, a, f.name, k, a, b), ""]
+        lines += factor_readme_table(f)
     for f in factors:
         if f.kind != "sampled":
             continue
@@ -496,7 +577,7 @@ def main():
             print("sensitivity_report: %s: the points do not share their run seeds" % f.name, file=sys.stderr)
         open(os.path.join(f.dir, "sensitivity.md"), "w").write(factor_markdown(f))
         json.dump(factor_json(f), open(os.path.join(f.dir, "sensitivity.json"), "w"), indent=1)
-        for k in f.metrics:
+        for k in [m for m in f.metrics if m in HEADLINE]:
             if f.kind == "sampled":
                 fig_sobol(f, k)
             elif len(f.params) == 1:
