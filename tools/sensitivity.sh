@@ -123,28 +123,38 @@ for row in "${FACTORS[@]}"; do
   echo "== $name: $title"
   echo "   ${cmd[*]} ${mode[*]}"
   start=$(date +%s)
-  if ! "${cmd[@]}" "${mode[@]}"; then
+  # the sweep's per-point lines ("k/n (...): A done before, B run now") are kept in $dir.log for
+  # the wall times below, and shown after the factor
+  if ! "${cmd[@]}" "${mode[@]}" 2>"$dir.log"; then
+    cat "$dir.log" >&2
     echo "sensitivity.sh: factor $name failed (a changed definition needs FORCE=1)" >&2
     exit 1
   fi
   end=$(date +%s)
+  cat "$dir.log" >&2
   rm -f "$dir.resume.log"
   # what the report states per row: scenario file, title, the exact command, wall time
-  # and the wall time of each point: a point ends when its summary.json is written; a point whose
-  # runs.jsonl is older than this invocation was finished before a resume (null: not measured here)
+  # and the wall time of each point: a point ends when its summary.json is written; a point with
+  # runs done before a resume was not timed here (null)
   "$PYTHON" - "$dir/factor.json" "$name" "$scen" "$title" "$((end - start))" "$THREADS" "$start" "${cmd[@]}" <<'EOF'
-import json, os, sys
+import json, os, re, sys
 out, name, scen, title, wall, threads, start = sys.argv[1:8]
-pts = os.path.join(os.path.dirname(out), "points")
+d = os.path.dirname(out)
+pts = os.path.join(d, "points")
+resumed = set()
+for line in open(d + ".log", errors="replace"):
+    m = re.search(r"sweep point (\d+)/\d+ .*: (\d+) done before", line)
+    if m and int(m.group(2)) > 0:
+        resumed.add(int(m.group(1)) - 1)
 walls, prev = [], float(start)
-for k in sorted((int(d) for d in os.listdir(pts) if d.isdigit())):
-    summ, runs = os.path.join(pts, str(k), "summary.json"), os.path.join(pts, str(k), "runs.jsonl")
-    t = os.path.getmtime(summ)
-    walls.append(round(t - prev, 1) if os.path.getmtime(runs) >= float(start) else None)
+for k in sorted((int(x) for x in os.listdir(pts) if x.isdigit())):
+    t = os.path.getmtime(os.path.join(pts, str(k), "summary.json"))
+    walls.append(None if k in resumed else round(t - prev, 1))
     prev = t
 json.dump({"factor": name, "scenario_file": scen, "title": title, "wall_s": int(wall), "threads": int(threads),
            "point_wall_s": walls, "command": sys.argv[8:]}, open(out, "w"), indent=2)
 EOF
+  rm -f "$dir.log"
   echo "   $((end - start)) s"
 done
 
