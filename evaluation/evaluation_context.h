@@ -19,9 +19,11 @@ struct EvaluationOptions {
                                          //     are ignored (truth is never extrapolated) (default 1e-6)
   bool per_recovery_metrics = true;      // also emit recovery_<i>_* keys, i = 1.. (default true)
   // [s] the *_acting_* windows start this long after motion onset / GNSS return and last
-  // startup_window_s / recovery_window_s: the span a method needs before it can act at all
-  // (WinTA-GIL needs N FIX epochs for its first window: 10 s = the paper's N = 10 at 1 Hz).
-  // The startup_* / recovery_* windows (delay 0) stay as they are. (default 10)
+  // startup_window_s / recovery_window_s: they leave out the span before a method's first window
+  // can act. 10 s = N / rate of the paper's N = 10 at 1 Hz, the time N FIX epochs take after GNSS
+  // returns; at startup a window may hold standstill epochs and act sooner (the runs' own
+  // winta_first_injection_after_onset_s says when). The startup_* / recovery_* windows (delay 0)
+  // stay as they are. (default 10)
   double acting_delay_s = 10.0;
   DivergenceOptions divergence;          // when a method counts as diverged (divergence.h)
 

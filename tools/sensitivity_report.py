@@ -153,6 +153,7 @@ def paired(runs, a, b, metric, seed):
         return None
     lo, hi = bootstrap_ci(np.asarray(d), seed)
     c = {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
+         "median_diff": float(np.median(d)),
          "ci": (float(lo), float(hi)), "p": wilcoxon_p(d), "identical": sum(1 for x in d if x == 0.0)}
     # verdict from the CI ("identical" when A == B in every run); significant (marked in the
     # figures): the CI excludes 0 and the signed-rank test agrees
@@ -455,8 +456,12 @@ README_METRICS = ["startup_acting_heading_rmse_deg", "recovery_heading_rmse_deg"
 
 
 def diff_cell(r):
-    return "--" if not r else "%s [%s, %s] p=%s %s" % (fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]),
-                                                       fmt(r["p"], 2), r["verdict"])
+    """mean [95 % CI] (share of B's mean; median) p verdict"""
+    if not r:
+        return "--"
+    rel = "%+.0f %%" % (100.0 * r["mean_diff"] / r["mean_b"]) if r["mean_b"] else "--"
+    return "%s [%s, %s] (%s; med %s) p=%s %s" % (fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]), rel,
+                                                fmt(r["median_diff"], 2), fmt(r["p"], 2), r["verdict"])
 
 
 def factor_readme_table(f):
@@ -483,7 +488,7 @@ def factor_readme_table(f):
                 fmt(a["mean_b"]) if a else "--", diff_cell(a), diff_cell(c), fmt(g["mean_b"]) if g else "--",
                 a["n"] if a else "--", ("%.0f" % wall) if (j == 0 and wall is not None) else ""))
     lines += ["", "Columns: the mean over the runs (baseline, gnss_ins) and the mean paired difference [95 %% CI] "
-              "with Wilcoxon p; all metrics, the gnss_ins pairs, convergence and the WinTA-GIL decisions: "
+              "(as a share of the Baseline's mean; the median paired difference) with Wilcoxon p; all metrics, the gnss_ins pairs, convergence and the WinTA-GIL decisions: "
               "[%s/sensitivity.md](%s/sensitivity.md)." % (f.name, f.name), ""]
     for k in ("recovery_acting_heading_rmse_deg", "recovery_heading_rmse_deg"):
         if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
@@ -506,8 +511,9 @@ def readme(factors, out_dir, summary_made):
              "error). Cells: mean difference [95 % bootstrap CI], Wilcoxon signed-rank p; better / worse when the "
              "CI excludes 0.", "",
              "Windows (evaluation/README.md): `startup` = the first 20 s after motion onset; `startup_acting` = "
-             "the 20 s from onset + 10 s (`evaluation.acting_delay_s`: a 1 Hz, N = 10 window cannot exist "
-             "earlier), cut at the outage; `recovery` = the 30 s from the first FIX back; `recovery_acting` = the "
+             "the 20 s from onset + 10 s (`evaluation.acting_delay_s`: N / rate of N = 10 at 1 Hz; a startup "
+             "window may hold standstill epochs, so WinTA-GIL can inject earlier, see the decisions), cut at the "
+             "outage; `recovery` = the 30 s from the first FIX back; `recovery_acting` = the "
              "30 s from the first FIX back + 10 s; `recovery_first_epoch*` = the same from the first epoch of any "
              "status back.", ""]
     walls = [f.meta.get("wall_s") for f in factors if isinstance(f.meta.get("wall_s"), int)]
