@@ -461,7 +461,7 @@ void bind_evaluation(Binder& b, EvaluationSection& e) {
   b.field("per_recovery_metrics", e.metrics.per_recovery_metrics, "emit recovery_<i>_* metrics");
   b.field("acting_delay_s", e.metrics.acting_delay_s, kNonNeg,
           "the *_acting_* startup/recovery windows start this long after motion onset / GNSS return "
-          "(the span a method needs before it can act; 10 = WinTA-GIL's N 10 at 1 Hz) [s]");
+          "(the span before a method's first window can act; 10 = N / rate of the paper's N 10 at 1 Hz) [s]");
   b.object("divergence", e.metrics.divergence, bind_divergence, "when a method counts as diverged (lost track, overconfident)");
   b.choice("outage_min_status", e.outages.min_status, kStatusTable, "GNSS below this status counts as an outage");
   b.field("outage_min_duration_s", e.outages.min_duration_s, kNonNeg, "ignore shorter outages [s]");
