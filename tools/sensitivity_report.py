@@ -352,36 +352,45 @@ def factor_json(f):
 
 
 def fig_1d(f, k):
+    """Mean paired difference per level with its 95 % CI: against the Baseline (top, symmetric-log
+    axis so that 0.001 deg and 10 deg differences are both readable) and against gnss_ins (bottom)."""
     prm = f.params[0]
     lv = f.levels(prm)
-    fig, ax = plt.subplots(figsize=(7, 4))
-    width = 0.8 / max(1, len(f.pairs))
-    for j, (a, b) in enumerate(f.pairs):
-        xs, ys, lo, hi, sig = [], [], [], [], []
-        for p in f.points:
-            r = f.results.get((p["index"], a, b, k))
-            if not r:
+    panels = [[ab for ab in f.pairs if ab[1] == ref] for ref in REFERENCES]
+    panels = [pp for pp in panels if pp]
+    if not panels:
+        return
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 2.9 * len(panels) + 0.6), sharex=True, squeeze=False)
+    for ax, pairs in zip(axes[:, 0], panels):
+        width = 0.5 / max(1, len(pairs))
+        for j, (a, b) in enumerate(pairs):
+            xs, ys, lo, hi, sig = [], [], [], [], []
+            for p in f.points:
+                r = f.results.get((p["index"], a, b, k))
+                if not r:
+                    continue
+                xs.append(lv.index(p["params"][prm]) + (j - (len(pairs) - 1) / 2.0) * width)
+                ys.append(r["mean_diff"])
+                # no CI from a single run: no error bar
+                lo.append(r["mean_diff"] - r["ci"][0] if math.isfinite(r["ci"][0]) else 0.0)
+                hi.append(r["ci"][1] - r["mean_diff"] if math.isfinite(r["ci"][1]) else 0.0)
+                sig.append(r["significant"])
+            if not xs:
                 continue
-            xs.append(lv.index(p["params"][prm]) + (j - (len(f.pairs) - 1) / 2.0) * width)
-            ys.append(r["mean_diff"])
-            # no CI from a single run: no error bar
-            lo.append(r["mean_diff"] - r["ci"][0] if math.isfinite(r["ci"][0]) else 0.0)
-            hi.append(r["ci"][1] - r["mean_diff"] if math.isfinite(r["ci"][1]) else 0.0)
-            sig.append(r["significant"])
-        if not xs:
-            continue
-        eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label=report_paired.pair_label(a, b), mfc="none")
-        color = eb[0].get_color()
-        sx = [x for x, s in zip(xs, sig) if s]
-        sy = [y for y, s in zip(ys, sig) if s]
-        ax.plot(sx, sy, "o", color=color)
-    ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_xticks(range(len(lv)), [label(v) for v in lv])
-    ax.set_xlabel(prm)
-    ax.set_ylabel("paired diff of %s [deg]" % k)
-    ax.set_title("%s: mean A - B, 95 %% CI (filled: CI excludes 0 and Wilcoxon p < 0.05)" % f.name, fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+            eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label=report_paired.pair_label(a, b),
+                             mfc="none")
+            color = eb[0].get_color()
+            ax.plot([x for x, s_ in zip(xs, sig) if s_], [y for y, s_ in zip(ys, sig) if s_], "o", color=color)
+        ax.axhline(0.0, color="k", lw=0.8)
+        if pairs[0][1] == "baseline":
+            ax.set_yscale("symlog", linthresh=0.01, linscale=0.5)
+        ax.set_ylabel("A - B [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[-1, 0].set_xticks(range(len(lv)), [label(v) for v in lv])
+    axes[-1, 0].set_xlabel(prm)
+    axes[0, 0].set_title("%s, %s: mean paired difference A - B, 95 %% CI\n(negative: A better; filled: CI excludes 0 "
+                         "and Wilcoxon p < 0.05; top axis linear within +-0.01 deg)" % (f.name, k), fontsize=8)
     save(fig, os.path.join(f.dir, "paired_" + k))
 
 
@@ -429,25 +438,65 @@ def fig_sobol(f, k):
     save(fig, os.path.join(f.dir, "sobol_" + k))
 
 
+# one-glance figure: verdict (CI of the mean paired difference) and size of the difference
+MAGNITUDES = [(0.01, "< 0.01 deg"), (0.1, "0.01-0.1 deg"), (math.inf, ">= 0.1 deg")]
+SUMMARY_COLORS = {"better": ["#c7e9c0", "#74c476", "#238b45"], "worse": ["#fcbba1", "#fb6a4a", "#cb181d"]}
+
+
+def summary_color(c):
+    v = report_paired.verdict(c)
+    if v not in SUMMARY_COLORS:
+        return {"identical": "#bdbdbd", "equal": "#ffffff"}.get(v, "#ffffff")
+    size = abs(c["mean_diff"])
+    return SUMMARY_COLORS[v][next(i for i, (lim, _) in enumerate(MAGNITUDES) if size < lim)]
+
+
 def fig_summary(factors, out_dir):
-    """Rows: every level of every grid factor; columns: variant x metric vs baseline; colour: verdict."""
+    """Rows: every level of every grid factor; columns: variant x metric vs Baseline; colour: better /
+    equal / worse (95 % CI of the mean paired difference) and how much (three classes); text: the
+    mean difference and its share of the Baseline's mean."""
     cols = [(a, k) for k in HEADLINE for a in VARIANTS]
     cols = [c for c in cols if any((c[0], "baseline") in f.pairs and c[1] in f.metrics for f in factors)]
     rows = [(f, p) for f in factors if f.kind == "grid" for p in f.points]
     if not rows or not cols:
         return False
-    cells = {}
+    fig, ax = plt.subplots(figsize=(1.25 * len(cols) + 4.5, 0.26 * len(rows) + 2.2))
+    counts = {}
     for i, (f, p) in enumerate(rows):
         for j, (a, k) in enumerate(cols):
             r = f.results.get((p["index"], a, "baseline", k))
-            if r:
-                cells[(i, j)] = r
-    fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 6.0, 0.28 * len(rows) + 1.8))
-    report_paired.draw_verdicts(ax, cells, ["%s\n%s" % (report_paired.name(a), k.replace("_heading_rmse_deg", "").replace(
-        "heading_rmse_deg", "whole run")) for a, k in cols], ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows])
-    n = report_paired.counts(cells)
-    ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run (%s)" % ", ".join(
-        "%s %d" % (v, n[v]) for v in report_paired.VERDICTS if v in n), fontsize=8)
+            if not r:
+                continue
+            v = report_paired.verdict(r)
+            counts[v] = counts.get(v, 0) + 1
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fc=summary_color(r), ec="#999999", lw=0.3))
+            if v == "identical":
+                t = "="
+            else:
+                rel = " %+.0f%%" % (100.0 * r["mean_diff"] / r["mean_b"]) if r["mean_b"] else ""
+                t = "%+.2g%s%s" % (r["mean_diff"], "*" if r["significant"] else "", rel)
+            ax.text(j, i, t, ha="center", va="center", fontsize=5.5)
+    ax.set_xlim(-0.5, len(cols) - 0.5)
+    ax.set_ylim(len(rows) - 0.5, -0.5)
+    ax.set_xticks(range(len(cols)), ["%s\n%s" % (report_paired.name(a), k.replace("_heading_rmse_deg", "").replace(
+        "heading_rmse_deg", "whole run")) for a, k in cols], fontsize=6.5)
+    ax.set_yticks(range(len(rows)), ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows], fontsize=6.5)
+    # a line between factors
+    for i in range(1, len(rows)):
+        if rows[i][0] is not rows[i - 1][0]:
+            ax.axhline(i - 0.5, color="k", lw=0.8)
+    handles, names = [], []
+    for v in ("better", "worse"):
+        for i, (_, lab) in enumerate(MAGNITUDES):
+            handles.append(plt.Rectangle((0, 0), 1, 1, fc=SUMMARY_COLORS[v][i], ec="k", lw=0.4))
+            names.append("%s, |mean| %s" % (v, lab))
+    handles += [plt.Rectangle((0, 0), 1, 1, fc=c, ec="k", lw=0.4) for c in ("#ffffff", "#bdbdbd")]
+    names += ["equal (CI contains 0)", "identical in every run"]
+    ax.legend(handles, names, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    ax.set_title("Heading RMSE, WinTA-GIL variant - Baseline [deg], paired per run: mean, * CI excludes 0 and "
+                 "Wilcoxon p < 0.05, share of the Baseline's mean\n(%s cells: %s)" % (
+                     sum(counts.values()), ", ".join("%s %d" % (v, counts[v]) for v in report_paired.VERDICTS
+                                                     if v in counts)), fontsize=7.5)
     save(fig, os.path.join(out_dir, "summary"))
     return True
 
