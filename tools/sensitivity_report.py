@@ -417,7 +417,8 @@ def fig_2d(f, k):
 
 def fig_sobol(f, k):
     per = (f.sweep.get("sobol_paired") or {}).get(k) or {}
-    keys = [w for w in ("%s_vs_%s" % ab for ab in f.pairs) if w in per]
+    keys = [w for w in ("%s_vs_%s" % ab for ab in sorted(f.pairs, key=lambda ab: REFERENCES.index(ab[1])))
+            if w in per]
     if not keys:
         return
     fig, axes = plt.subplots(1, len(keys), figsize=(4.5 * len(keys), 0.45 * len(f.params) + 2), squeeze=False)
@@ -430,6 +431,13 @@ def fig_sobol(f, k):
             ci = np.array([idx[n].get(key + "_ci") or [np.nan, np.nan] for n in names], dtype=float)
             err = np.nan_to_num(np.vstack([v - ci[:, 0], ci[:, 1] - v]).clip(min=0))
             ax.barh(y + off, np.nan_to_num(v), height=0.4, xerr=err, label=lab)
+            # indices are shares of the variance: the axis stops at 1.2 and an estimate or CI beyond
+            # it (a heavy-tailed output at small N) is written out instead of stretching the axis
+            for yy, vv, hi in zip(y + off, v, ci[:, 1]):
+                if (math.isfinite(vv) and vv > 1.2) or (math.isfinite(hi) and hi > 1.2):
+                    ax.text(1.18, yy, "%.2g (CI to %.2g) >" % (vv, hi), ha="right", va="center", fontsize=6.5,
+                            bbox=dict(fc="white", ec="none", alpha=0.85, pad=0.5))
+        ax.set_xlim(-0.05, 1.2)
         ax.set_yticks(y, [short(n) for n in names])
         ax.set_title(who, fontsize=8)
         ax.grid(alpha=0.3, axis="x")
