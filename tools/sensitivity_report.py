@@ -251,6 +251,10 @@ def factor_markdown(f):
         out += ["Not in these runs: %s (their pairs are left out)." % ", ".join(f.missing), ""]
     out += ["Paired difference = A - B per run (negative: A has the lower error); 95 % bootstrap CI of the mean "
             "difference; Wilcoxon signed-rank p; verdict from the CI.", ""]
+    if f.kind == "sampled":
+        # a sampled design's content is its indices; its points' paired tables (128+ rows per
+        # metric and pair) are in sweep.md / sweep.json
+        return "\n".join(out + sobol_markdown(f)) + "\n"
     for k in f.metrics:
         out += ["## %s" % k, "", "| point | A - B | n | mean A | mean B | mean diff | 95 % CI | Wilcoxon p | verdict |",
                 "|---|---|---|---|---|---|---|---|---|"]
@@ -341,7 +345,7 @@ def factor_json(f):
     """The numbers of sensitivity.md, for scripts (results/README conclusions, tests)."""
     scen, runs, seed, sets = f.conditions()
     rows = []
-    for p in f.points:
+    for p in (f.points if f.kind == "grid" else []):
         for a, b in f.pairs:
             for k in f.metrics:
                 r = f.results.get((p["index"], a, b, k))
