@@ -39,8 +39,20 @@ except ImportError:  # pragma: no cover - Debian 12 python3-scipy is optional
 
 VARIANTS = ["winta_gil", "winta_gil_consistent"]
 REFERENCES = ["baseline", "gnss_ins"]
-# heading metrics the study is about: whole run, startup span, recovery span(s)
-METRIC_ORDER = ["heading_rmse_deg", "startup_heading_rmse_deg", "recovery_heading_rmse_deg"]
+# heading metrics the study is about: whole run, startup span, recovery span(s); the *_acting_*
+# spans start evaluation.acting_delay_s (10 s) later, when a WinTA-GIL window can exist at all
+METRIC_ORDER = ["heading_rmse_deg", "startup_heading_rmse_deg", "startup_acting_heading_rmse_deg",
+                "recovery_heading_rmse_deg", "recovery_acting_heading_rmse_deg",
+                "recovery_first_epoch_heading_rmse_deg", "recovery_first_epoch_acting_heading_rmse_deg"]
+# the ones drawn per factor, summarised in the one-glance figure and tabulated in README.md
+HEADLINE = ["heading_rmse_deg", "startup_acting_heading_rmse_deg", "recovery_heading_rmse_deg",
+            "recovery_acting_heading_rmse_deg"]
+# convergence: the time after which |heading error| stays below the bound (evaluation/metrics.h);
+# NaN = never, so these are tabulated as "converged k/n, median time", never as paired means
+CONVERGENCE = [("convergence_time_1_s", "startup 1°"), ("convergence_time_0p5_s", "startup 0.5°"),
+               ("convergence_time_s", "startup 0.1°"), ("recovery_convergence_time_1_s", "recovery 1°"),
+               ("recovery_convergence_time_0p5_s", "recovery 0.5°"), ("recovery_convergence_time_s", "recovery 0.1°")]
+CONVERGENCE_METHODS = ["baseline", "winta_gil", "winta_gil_consistent", "gnss_ins"]
 BOOT = 2000
 LEVEL = 0.95
 
@@ -69,6 +81,22 @@ def value(run, method, metric):
         return None
     v = m.get(metric)
     return float(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+
+
+def convergence_cell(runs, method, metric):
+    """'median s (k/n)': median time over the k runs that converged, of the n where it applies."""
+    n, t = 0, []
+    for r in runs:
+        m = r.get("methods", {}).get(method)
+        if not m or m.get("failed", 0) == 1 or metric not in m:
+            continue
+        n += 1
+        v = m[metric]
+        if isinstance(v, (int, float)) and math.isfinite(v):
+            t.append(float(v))
+    if n == 0:
+        return None
+    return {"n": n, "k": len(t), "median": float(np.median(t)) if t else math.nan}
 
 
 def bootstrap_ci(d, seed):
@@ -125,6 +153,7 @@ def paired(runs, a, b, metric, seed):
         return None
     lo, hi = bootstrap_ci(np.asarray(d), seed)
     c = {"n": len(d), "mean_a": float(np.mean(va)), "mean_b": float(np.mean(vb)), "mean_diff": float(np.mean(d)),
+         "median_diff": float(np.median(d)),
          "ci": (float(lo), float(hi)), "p": wilcoxon_p(d), "identical": sum(1 for x in d if x == 0.0)}
     # verdict from the CI ("identical" when A == B in every run); significant (marked in the
     # figures): the CI excludes 0 and the signed-rank test agrees
@@ -222,6 +251,10 @@ def factor_markdown(f):
         out += ["Not in these runs: %s (their pairs are left out)." % ", ".join(f.missing), ""]
     out += ["Paired difference = A - B per run (negative: A has the lower error); 95 % bootstrap CI of the mean "
             "difference; Wilcoxon signed-rank p; verdict from the CI.", ""]
+    if f.kind == "sampled":
+        # a sampled design's content is its indices; its points' paired tables (128+ rows per
+        # metric and pair) are in sweep.md / sweep.json
+        return "\n".join(out + sobol_markdown(f)) + "\n"
     for k in f.metrics:
         out += ["## %s" % k, "", "| point | A - B | n | mean A | mean B | mean diff | 95 % CI | Wilcoxon p | verdict |",
                 "|---|---|---|---|---|---|---|---|---|"]
@@ -234,10 +267,33 @@ def factor_markdown(f):
                     f.point_label(p), a, b, r["n"], fmt(r["mean_a"]), fmt(r["mean_b"]), fmt(r["mean_diff"]),
                     fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
         out.append("")
+    out += convergence_markdown(f)
     out += decisions_markdown(f)
     if f.kind == "sampled":
         out += sobol_markdown(f)
     return "\n".join(out) + "\n"
+
+
+def convergence_markdown(f):
+    """Per point and method: median convergence time over the runs that converged (k of n)."""
+    keys = [(k, t) for k, t in CONVERGENCE if any(k in m for p in f.points for r in p["runs"]
+                                                 for m in r.get("methods", {}).values())]
+    methods = [m for m in CONVERGENCE_METHODS if m in f.methods]
+    if not keys or not methods:
+        return []
+    out = ["## Heading convergence: median time [s] over the runs that converged (converged / runs)", "",
+           "Startup: from motion onset until the first outage begins; recovery: from the first FIX back until the "
+           "next outage or the end, the slowest recovery of a run. A run that never stays below the bound counts "
+           "in the runs, not in the median.", "",
+           "| point | method | " + " | ".join(t for _, t in keys) + " |", "|---|---|" + "---|" * len(keys)]
+    for p in f.points:
+        for m in methods:
+            cells = []
+            for k, _ in keys:
+                c = convergence_cell(p["runs"], m, k)
+                cells.append("--" if not c else "%s (%d/%d)" % (fmt(c["median"]), c["k"], c["n"]))
+            out.append("| %s | %s | %s |" % (f.point_label(p), m, " | ".join(cells)))
+    return out + [""]
 
 
 def decisions_markdown(f):
@@ -289,7 +345,7 @@ def factor_json(f):
     """The numbers of sensitivity.md, for scripts (results/README conclusions, tests)."""
     scen, runs, seed, sets = f.conditions()
     rows = []
-    for p in f.points:
+    for p in (f.points if f.kind == "grid" else []):
         for a, b in f.pairs:
             for k in f.metrics:
                 r = f.results.get((p["index"], a, b, k))
@@ -300,36 +356,45 @@ def factor_json(f):
 
 
 def fig_1d(f, k):
+    """Mean paired difference per level with its 95 % CI: against the Baseline (top, symmetric-log
+    axis so that 0.001 deg and 10 deg differences are both readable) and against gnss_ins (bottom)."""
     prm = f.params[0]
     lv = f.levels(prm)
-    fig, ax = plt.subplots(figsize=(7, 4))
-    width = 0.8 / max(1, len(f.pairs))
-    for j, (a, b) in enumerate(f.pairs):
-        xs, ys, lo, hi, sig = [], [], [], [], []
-        for p in f.points:
-            r = f.results.get((p["index"], a, b, k))
-            if not r:
+    panels = [[ab for ab in f.pairs if ab[1] == ref] for ref in REFERENCES]
+    panels = [pp for pp in panels if pp]
+    if not panels:
+        return
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 2.9 * len(panels) + 0.6), sharex=True, squeeze=False)
+    for ax, pairs in zip(axes[:, 0], panels):
+        width = 0.5 / max(1, len(pairs))
+        for j, (a, b) in enumerate(pairs):
+            xs, ys, lo, hi, sig = [], [], [], [], []
+            for p in f.points:
+                r = f.results.get((p["index"], a, b, k))
+                if not r:
+                    continue
+                xs.append(lv.index(p["params"][prm]) + (j - (len(pairs) - 1) / 2.0) * width)
+                ys.append(r["mean_diff"])
+                # no CI from a single run: no error bar
+                lo.append(r["mean_diff"] - r["ci"][0] if math.isfinite(r["ci"][0]) else 0.0)
+                hi.append(r["ci"][1] - r["mean_diff"] if math.isfinite(r["ci"][1]) else 0.0)
+                sig.append(r["significant"])
+            if not xs:
                 continue
-            xs.append(lv.index(p["params"][prm]) + (j - (len(f.pairs) - 1) / 2.0) * width)
-            ys.append(r["mean_diff"])
-            # no CI from a single run: no error bar
-            lo.append(r["mean_diff"] - r["ci"][0] if math.isfinite(r["ci"][0]) else 0.0)
-            hi.append(r["ci"][1] - r["mean_diff"] if math.isfinite(r["ci"][1]) else 0.0)
-            sig.append(r["significant"])
-        if not xs:
-            continue
-        eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label=report_paired.pair_label(a, b), mfc="none")
-        color = eb[0].get_color()
-        sx = [x for x, s in zip(xs, sig) if s]
-        sy = [y for y, s in zip(ys, sig) if s]
-        ax.plot(sx, sy, "o", color=color)
-    ax.axhline(0.0, color="k", lw=0.8)
-    ax.set_xticks(range(len(lv)), [label(v) for v in lv])
-    ax.set_xlabel(prm)
-    ax.set_ylabel("paired diff of %s [deg]" % k)
-    ax.set_title("%s: mean A - B, 95 %% CI (filled: CI excludes 0 and Wilcoxon p < 0.05)" % f.name, fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+            eb = ax.errorbar(xs, ys, yerr=[lo, hi], fmt="-o", capsize=3, label=report_paired.pair_label(a, b),
+                             mfc="none")
+            color = eb[0].get_color()
+            ax.plot([x for x, s_ in zip(xs, sig) if s_], [y for y, s_ in zip(ys, sig) if s_], "o", color=color)
+        ax.axhline(0.0, color="k", lw=0.8)
+        if pairs[0][1] == "baseline":
+            ax.set_yscale("symlog", linthresh=0.01, linscale=0.5)
+        ax.set_ylabel("A - B [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[-1, 0].set_xticks(range(len(lv)), [label(v) for v in lv])
+    axes[-1, 0].set_xlabel(prm)
+    axes[0, 0].set_title("%s, %s: mean paired difference A - B, 95 %% CI\n(negative: A better; filled: CI excludes 0 "
+                         "and Wilcoxon p < 0.05; top axis linear within +-0.01 deg)" % (f.name, k), fontsize=8)
     save(fig, os.path.join(f.dir, "paired_" + k))
 
 
@@ -356,7 +421,8 @@ def fig_2d(f, k):
 
 def fig_sobol(f, k):
     per = (f.sweep.get("sobol_paired") or {}).get(k) or {}
-    keys = [w for w in ("%s_vs_%s" % ab for ab in f.pairs) if w in per]
+    keys = [w for w in ("%s_vs_%s" % ab for ab in sorted(f.pairs, key=lambda ab: REFERENCES.index(ab[1])))
+            if w in per]
     if not keys:
         return
     fig, axes = plt.subplots(1, len(keys), figsize=(4.5 * len(keys), 0.45 * len(f.params) + 2), squeeze=False)
@@ -369,6 +435,13 @@ def fig_sobol(f, k):
             ci = np.array([idx[n].get(key + "_ci") or [np.nan, np.nan] for n in names], dtype=float)
             err = np.nan_to_num(np.vstack([v - ci[:, 0], ci[:, 1] - v]).clip(min=0))
             ax.barh(y + off, np.nan_to_num(v), height=0.4, xerr=err, label=lab)
+            # indices are shares of the variance: the axis stops at 1.2 and an estimate or CI beyond
+            # it (a heavy-tailed output at small N) is written out instead of stretching the axis
+            for yy, vv, hi in zip(y + off, v, ci[:, 1]):
+                if (math.isfinite(vv) and vv > 1.2) or (math.isfinite(hi) and hi > 1.2):
+                    ax.text(1.18, yy, "%.2g (CI to %.2g) >" % (vv, hi), ha="right", va="center", fontsize=6.5,
+                            bbox=dict(fc="white", ec="none", alpha=0.85, pad=0.5))
+        ax.set_xlim(-0.05, 1.2)
         ax.set_yticks(y, [short(n) for n in names])
         ax.set_title(who, fontsize=8)
         ax.grid(alpha=0.3, axis="x")
@@ -377,27 +450,117 @@ def fig_sobol(f, k):
     save(fig, os.path.join(f.dir, "sobol_" + k))
 
 
+# one-glance figure: verdict (CI of the mean paired difference) and size of the difference
+MAGNITUDES = [(0.01, "< 0.01 deg"), (0.1, "0.01-0.1 deg"), (math.inf, ">= 0.1 deg")]
+SUMMARY_COLORS = {"better": ["#c7e9c0", "#74c476", "#238b45"], "worse": ["#fcbba1", "#fb6a4a", "#cb181d"]}
+
+
+def summary_color(c):
+    v = report_paired.verdict(c)
+    if v not in SUMMARY_COLORS:
+        return {"identical": "#bdbdbd", "equal": "#ffffff"}.get(v, "#ffffff")
+    size = abs(c["mean_diff"])
+    return SUMMARY_COLORS[v][next(i for i, (lim, _) in enumerate(MAGNITUDES) if size < lim)]
+
+
 def fig_summary(factors, out_dir):
-    """Rows: every level of every grid factor; columns: variant x metric vs baseline; colour: verdict."""
-    cols = [(a, k) for k in METRIC_ORDER for a in VARIANTS]
+    """Rows: every level of every grid factor; columns: variant x metric vs Baseline; colour: better /
+    equal / worse (95 % CI of the mean paired difference) and how much (three classes); text: the
+    mean difference and its share of the Baseline's mean."""
+    cols = [(a, k) for k in HEADLINE for a in VARIANTS]
     cols = [c for c in cols if any((c[0], "baseline") in f.pairs and c[1] in f.metrics for f in factors)]
     rows = [(f, p) for f in factors if f.kind == "grid" for p in f.points]
     if not rows or not cols:
         return False
-    cells = {}
+    fig, ax = plt.subplots(figsize=(1.25 * len(cols) + 4.5, 0.26 * len(rows) + 2.2))
+    counts = {}
     for i, (f, p) in enumerate(rows):
         for j, (a, k) in enumerate(cols):
             r = f.results.get((p["index"], a, "baseline", k))
-            if r:
-                cells[(i, j)] = r
-    fig, ax = plt.subplots(figsize=(1.6 * len(cols) + 6.0, 0.28 * len(rows) + 1.8))
-    report_paired.draw_verdicts(ax, cells, ["%s\n%s" % (report_paired.name(a), k.replace("_heading_rmse_deg", "").replace(
-        "heading_rmse_deg", "whole run")) for a, k in cols], ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows])
-    n = report_paired.counts(cells)
-    ax.set_title("Heading RMSE, WinTA-GIL variant - baseline [deg], paired per run (%s)" % ", ".join(
-        "%s %d" % (v, n[v]) for v in report_paired.VERDICTS if v in n), fontsize=8)
+            if not r:
+                continue
+            v = report_paired.verdict(r)
+            counts[v] = counts.get(v, 0) + 1
+            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fc=summary_color(r), ec="#999999", lw=0.3))
+            if v == "identical":
+                t = "="
+            else:
+                rel = " %+.0f%%" % (100.0 * r["mean_diff"] / r["mean_b"]) if r["mean_b"] else ""
+                t = "%+.2g%s%s" % (r["mean_diff"], "*" if r["significant"] else "", rel)
+            ax.text(j, i, t, ha="center", va="center", fontsize=5.5)
+    ax.set_xlim(-0.5, len(cols) - 0.5)
+    ax.set_ylim(len(rows) - 0.5, -0.5)
+    ax.set_xticks(range(len(cols)), ["%s\n%s" % (report_paired.name(a), k.replace("_heading_rmse_deg", "").replace(
+        "heading_rmse_deg", "whole run")) for a, k in cols], fontsize=6.5)
+    ax.set_yticks(range(len(rows)), ["%s: %s" % (f.name, f.point_label(p)) for f, p in rows], fontsize=6.5)
+    # a line between factors
+    for i in range(1, len(rows)):
+        if rows[i][0] is not rows[i - 1][0]:
+            ax.axhline(i - 0.5, color="k", lw=0.8)
+    handles, names = [], []
+    for v in ("better", "worse"):
+        for i, (_, lab) in enumerate(MAGNITUDES):
+            handles.append(plt.Rectangle((0, 0), 1, 1, fc=SUMMARY_COLORS[v][i], ec="k", lw=0.4))
+            names.append("%s, |mean| %s" % (v, lab))
+    handles += [plt.Rectangle((0, 0), 1, 1, fc=c, ec="k", lw=0.4) for c in ("#ffffff", "#bdbdbd")]
+    names += ["equal (CI contains 0)", "identical in every run"]
+    ax.legend(handles, names, fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    ax.set_title("Heading RMSE, WinTA-GIL variant - Baseline [deg], paired per run: mean, * CI excludes 0 and "
+                 "Wilcoxon p < 0.05, share of the Baseline's mean\n(%s cells: %s)" % (
+                     sum(counts.values()), ", ".join("%s %d" % (v, counts[v]) for v in report_paired.VERDICTS
+                                                     if v in counts)), fontsize=7.5)
     save(fig, os.path.join(out_dir, "summary"))
     return True
+
+
+README_METRICS = ["startup_acting_heading_rmse_deg", "recovery_heading_rmse_deg", "recovery_acting_heading_rmse_deg"]
+
+
+def diff_cell(r):
+    """mean [95 % CI] (share of B's mean; median) p verdict"""
+    if not r:
+        return "--"
+    rel = "%+.0f %%" % (100.0 * r["mean_diff"] / r["mean_b"]) if r["mean_b"] else "--"
+    return "%s [%s, %s] (%s; med %s) p=%s %s" % (fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]), rel,
+                                                fmt(r["median_diff"], 2), fmt(r["p"], 2), r["verdict"])
+
+
+def factor_readme_table(f):
+    """Per point and headline metric: the Baseline's mean, both variants' paired differences to it
+    (paper mode and consistent side by side), gnss_ins's mean, runs; then the figures."""
+    scen, runs, seed, _ = f.conditions()
+    metrics = [k for k in README_METRICS if k in f.metrics]
+    if not metrics:
+        return []
+    walls = f.meta.get("point_wall_s") or []
+    lines = ["## %s (%s, %s runs per point, seed %s)" % (f.name, scen, runs, seed), ""]
+    if f.meta.get("title"):
+        lines += [f.meta["title"] + ".", ""]
+    lines += ["| point | metric [deg] | baseline | winta_gil - baseline | winta_gil_consistent - baseline | gnss_ins | n |"
+              " wall [s] |", "|---|---|---|---|---|---|---|---|"]
+    for p in f.points:
+        wall = walls[p["index"]] if p["index"] < len(walls) and walls[p["index"]] is not None else None
+        for j, k in enumerate(metrics):
+            a = f.results.get((p["index"], "winta_gil", "baseline", k))
+            c = f.results.get((p["index"], "winta_gil_consistent", "baseline", k))
+            g = f.results.get((p["index"], "winta_gil", "gnss_ins", k))
+            lines.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                f.point_label(p) if j == 0 else "", k.replace("_heading_rmse_deg", ""),
+                fmt(a["mean_b"]) if a else "--", diff_cell(a), diff_cell(c), fmt(g["mean_b"]) if g else "--",
+                a["n"] if a else "--", ("%.0f" % wall) if (j == 0 and wall is not None) else ""))
+    lines += ["", "Columns: the mean over the runs (baseline, gnss_ins) and the mean paired difference [95 %% CI] "
+              "(as a share of the Baseline's mean; the median paired difference) with Wilcoxon p; all metrics, the gnss_ins pairs, convergence and the WinTA-GIL decisions: "
+              "[%s/sensitivity.md](%s/sensitivity.md)." % (f.name, f.name), ""]
+    for k in ("recovery_acting_heading_rmse_deg", "recovery_heading_rmse_deg"):
+        if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
+            lines += ["![%s](%s/paired_%s.png)" % (f.name, f.name, k), ""]
+            break
+        if len(f.params) == 2 and os.path.exists(os.path.join(f.dir, "heatmap_%s_winta_gil_vs_baseline.png" % k)):
+            for a in VARIANTS:
+                if os.path.exists(os.path.join(f.dir, "heatmap_%s_%s_vs_baseline.png" % (k, a))):
+                    lines += ["![%s %s](%s/heatmap_%s_%s_vs_baseline.png)" % (f.name, a, f.name, k, a), ""]
+            break
+    return lines
 
 
 def readme(factors, out_dir, summary_made):
@@ -407,7 +570,13 @@ def readme(factors, out_dir, summary_made):
              "Every point of a factor is a Monte-Carlo batch with common random numbers: run i has the same seed at "
              "every point, so the differences are paired run by run (A - B, negative = A has the lower heading "
              "error). Cells: mean difference [95 % bootstrap CI], Wilcoxon signed-rank p; better / worse when the "
-             "CI excludes 0.", ""]
+             "CI excludes 0.", "",
+             "Windows (evaluation/README.md): `startup` = the first 20 s after motion onset; `startup_acting` = "
+             "the 20 s from onset + 10 s (`evaluation.acting_delay_s`: N / rate of N = 10 at 1 Hz; a startup "
+             "window may hold standstill epochs, so WinTA-GIL can inject earlier, see the decisions), cut at the "
+             "outage; `recovery` = the 30 s from the first FIX back; `recovery_acting` = the "
+             "30 s from the first FIX back + 10 s; `recovery_first_epoch*` = the same from the first epoch of any "
+             "status back.", ""]
     walls = [f.meta.get("wall_s") for f in factors if isinstance(f.meta.get("wall_s"), int)]
     if walls:
         threads = sorted({f.meta.get("threads") for f in factors if f.meta.get("threads")})
@@ -428,28 +597,7 @@ def readme(factors, out_dir, summary_made):
     for f in factors:
         if f.kind != "grid":
             continue
-        k = "recovery_heading_rmse_deg" if "recovery_heading_rmse_deg" in f.metrics else (f.metrics or [None])[0]
-        if not k:
-            continue
-        scen, runs, seed, _ = f.conditions()
-        lines += ["## %s (%s, %s runs, seed %s)" % (f.name, scen, runs, seed), "",
-                  "| point | " + " | ".join("%s - %s" % ab for ab in f.pairs) + " |",
-                  "|---|" + "---|" * len(f.pairs)]
-        for p in f.points:
-            cells = []
-            for a, b in f.pairs:
-                r = f.results.get((p["index"], a, b, k))
-                cells.append("--" if not r else "%s [%s, %s] p=%s %s" % (
-                    fmt(r["mean_diff"]), fmt(r["ci"][0]), fmt(r["ci"][1]), fmt(r["p"], 2), r["verdict"]))
-            lines.append("| %s | %s |" % (f.point_label(p), " | ".join(cells)))
-        lines += ["", "Metric: `%s` [deg]; all metrics and figures: [%s/sensitivity.md](%s/sensitivity.md)." %
-                  (k, f.name, f.name), ""]
-        if len(f.params) == 1 and os.path.exists(os.path.join(f.dir, "paired_%s.png" % k)):
-            lines += ["![%s](%s/paired_%s.png)" % (f.name, f.name, k), ""]
-        elif len(f.params) == 2:
-            for a, b in f.pairs:
-                if b == "baseline" and os.path.exists(os.path.join(f.dir, "heatmap_%s_%s_vs_%s.png" % (k, a, b))):
-                    lines += ["![%s %s](%s/heatmap_%s_%s_vs_%s.png)" % (f.name, a, f.name, k, a, b), ""]
+        lines += factor_readme_table(f)
     for f in factors:
         if f.kind != "sampled":
             continue
@@ -496,7 +644,7 @@ def main():
             print("sensitivity_report: %s: the points do not share their run seeds" % f.name, file=sys.stderr)
         open(os.path.join(f.dir, "sensitivity.md"), "w").write(factor_markdown(f))
         json.dump(factor_json(f), open(os.path.join(f.dir, "sensitivity.json"), "w"), indent=1)
-        for k in f.metrics:
+        for k in [m for m in f.metrics if m in HEADLINE]:
             if f.kind == "sampled":
                 fig_sobol(f, k)
             elif len(f.params) == 1:
