@@ -136,28 +136,39 @@ TEST(ImuPropagation, FollowsAnalyticMotionWithExactIncrements) {
   EXPECT_TRUE(x.P.allFinite());
 }
 
-TEST(ScanDeskew, RestoresStaticGeometryOfMovingTurningScan) {
-  const PlanarMotion m = turning_motion();
-  const auto world = winta::test::structured_room();
-  winta::test::SpinningLidar lidar;
-  const Mounting mt = winta::test::test_mounting();
-  const double t0 = 3.0;  // full speed 8 m/s, 0.64 rad/s: 0.8 m and 3.7 deg within the sweep
-  const LidarScan scan = winta::test::synth_scan(world, lidar, mt, m, t0, 1);
-  const auto hits = winta::test::synth_scan_hits_l(world, lidar, mt, m, t0);
-  ASSERT_EQ(scan.points.size(), hits.size());
-  ASSERT_GT(hits.size(), 5000u);
-
-  LioOptions opt;
-  LioState x = truth_state(m, t0);
+// One sweep of the room at t0 of the turning drive and its IMU propagation from the truth at t0.
+struct PropagatedSweep {
+  LidarScan scan;
+  LioState x;  // at the scan end
+  std::vector<ImuPoseNode> nodes;
+};
+PropagatedSweep propagated_sweep(const PlanarMotion& m, const winta::test::BoxWorld& world, const Mounting& mt,
+                                 double t0) {
+  PropagatedSweep p;
+  p.scan = winta::test::synth_scan(world, winta::test::SpinningLidar{}, mt, m, t0, 1);
+  p.x = truth_state(m, t0);
   std::deque<ImuSample> buf;
   for (const auto& s : winta::test::imu_stream(m, 4.0, 200.0)) buf.push_back(s);
   ImuSample last;
-  std::vector<ImuPoseNode> nodes;
-  propagate_to(opt, scan.t_end_s, &buf, &x, &nodes, &last);
-  ASSERT_GE(nodes.size(), 20u);
+  propagate_to(LioOptions{}, p.scan.t_end_s, &buf, &p.x, &p.nodes, &last);
+  return p;
+}
+
+TEST(ScanDeskew, RestoresStaticGeometryOfMovingTurningScan) {
+  const PlanarMotion m = turning_motion();
+  const auto world = winta::test::structured_room();
+  const Mounting mt = winta::test::test_mounting();
+  const double t0 = 3.0;  // full speed 8 m/s, 0.64 rad/s: 0.8 m and 3.7 deg within the sweep
+  const PropagatedSweep sw = propagated_sweep(m, world, mt, t0);
+  const LidarScan& scan = sw.scan;
+  const LioState& x = sw.x;
+  const auto hits = winta::test::synth_scan_hits_l(world, winta::test::SpinningLidar{}, mt, m, t0);
+  ASSERT_EQ(scan.points.size(), hits.size());
+  ASSERT_GT(hits.size(), 5000u);
+  ASSERT_GE(sw.nodes.size(), 20u);
   DeskewInput din;
   din.min_range_m = 0.0;
-  const auto q_end = deskew_scan(scan, mt, nodes, x.R_l_b, x.p_l_m, din);
+  const auto q_end = deskew_scan(scan, mt, sw.nodes, x.R_l_b, x.p_l_m, din);
   ASSERT_EQ(q_end.size(), hits.size());
   double max_err = 0, max_raw = 0;
   const Eigen::Matrix3d R_b_L = mt.q_b_lidar.toRotationMatrix();
@@ -177,19 +188,11 @@ TEST(ScanDeskew, RestoresStaticGeometryOfMovingTurningScan) {
 // corrected end state. A rigid correction of the end pose leaves the deskewed points where they
 // were; a velocity correction dv moves the point measured at t by -R_end^T dv (t_end - t).
 TEST(ScanDeskew, CorrectedNodesMoveEachPointByTheVelocityCorrectionTimesItsAge) {
-  const PlanarMotion m = turning_motion();
-  const auto world = winta::test::structured_room();
-  winta::test::SpinningLidar lidar;
   const Mounting mt = winta::test::test_mounting();
-  const double t0 = 3.0;
-  const LidarScan scan = winta::test::synth_scan(world, lidar, mt, m, t0, 1);
-  LioOptions opt;
-  LioState x = truth_state(m, t0);
-  std::deque<ImuSample> buf;
-  for (const auto& s : winta::test::imu_stream(m, 4.0, 200.0)) buf.push_back(s);
-  ImuSample last;
-  std::vector<ImuPoseNode> nodes;
-  propagate_to(opt, scan.t_end_s, &buf, &x, &nodes, &last);
+  const PropagatedSweep sw = propagated_sweep(turning_motion(), winta::test::structured_room(), mt, 3.0);
+  const LidarScan& scan = sw.scan;
+  const LioState& x = sw.x;
+  const std::vector<ImuPoseNode>& nodes = sw.nodes;
   DeskewInput din;
   din.min_range_m = 0.0;
   const auto q_ref = deskew_scan(scan, mt, nodes, x.R_l_b, x.p_l_m, din);
