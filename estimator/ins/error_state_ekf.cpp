@@ -315,7 +315,8 @@ UpdateResult ErrorStateEkf::update_zero_velocity(double sigma_mps) {
   return update(y, H, R);
 }
 
-UpdateResult ErrorStateEkf::update_body_velocity(const Eigen::Vector3d& v_b_mps, const Eigen::Matrix3d& cov_b) {
+UpdateResult ErrorStateEkf::update_body_velocity(const Eigen::Vector3d& v_b_mps, const Eigen::Matrix3d& cov_b,
+                                                double nis_gate) {
   const NavState& x = ins_.state();
   const Eigen::Matrix3d Ct = x.q_n_b.toRotationMatrix().transpose();
   const Eigen::Vector3d y = v_b_mps - Ct * x.v_n_mps;
@@ -323,7 +324,7 @@ UpdateResult ErrorStateEkf::update_body_velocity(const Eigen::Vector3d& v_b_mps,
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, dim());
   H.block<3, 3>(0, V_ID) = Ct;
   H.block<3, 3>(0, PHI_ID) = Ct * skew(x.v_n_mps);
-  return update(y, H, cov_b);
+  return update(y, H, cov_b, nis_gate);
 }
 
 void ErrorStateEkf::feedback(const EkfVector& dx) {

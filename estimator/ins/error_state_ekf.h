@@ -62,8 +62,10 @@ class ErrorStateEkf {
   // v_n = 0 with the given per-axis sigma.
   UpdateResult update_zero_velocity(double sigma_mps);
   // Body-frame velocity v_b = C_b_n v_n (e.g. from LIO: v_b = R_l_b^T v_l, independent of the
-  // unknown yaw of l in n); cov_b is its 3x3 covariance.
-  UpdateResult update_body_velocity(const Eigen::Vector3d& v_b_mps, const Eigen::Matrix3d& cov_b);
+  // unknown yaw of l in n); cov_b is its 3x3 covariance. nis_gate > 0 rejects it (not applied)
+  // when its NIS exceeds the gate.
+  UpdateResult update_body_velocity(const Eigen::Vector3d& v_b_mps, const Eigen::Matrix3d& cov_b,
+                                    double nis_gate = 0.0);
   // Generic update: innovation y = z - h(x), Jacobian H (m x n), measurement covariance R;
   // skipped (applied = false) when nis_gate > 0 and the NIS exceeds it, or S is not PD.
   UpdateResult update(const Eigen::VectorXd& y, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,

@@ -87,6 +87,8 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   set_motion_priors(r.standstill_assumed ? opt_.init_sigma_vel_mps : opt_.init_moving_sigma_vel_mps,
                     r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
   standstill_checks_left_ = r.standstill_assumed ? opt_.standstill_check_scans : 0;
+  settling_ = !r.standstill_assumed && opt_.settle_scans > 0;
+  settled_scans_ = 0;
   last_imu_used_ = ImuSample{};
   last_imu_used_.t_s = r.t_s;
   last_imu_used_.dt_s = 0.01;
@@ -125,7 +127,20 @@ bool LidarInertialOdometry::standstill_refuted_by(const LioState& predicted) {
     return false;
   standstill_checks_left_ = 0;
   standstill_refuted_ = true;
+  settling_ = opt_.settle_scans > 0;
+  settled_scans_ = 0;
   return true;
+}
+
+// While settling, a registration whose position correction is consistent with the prior's
+// covariance counts towards settle_scans; an inconsistent one starts the count again. Degenerate
+// scans neither count nor reset (their correction says little either way).
+void LidarInertialOdometry::update_settling(const LioState& prior) {
+  if (!settling_) return;
+  const Eigen::Vector3d dp = x_.p_l_m - prior.p_l_m;
+  const double nis = dp.dot(prior.P.block<3, 3>(kPos, kPos).ldlt().solve(dp));
+  settled_scans_ = nis < chi_square_quantile(3, opt_.settle_alpha) ? settled_scans_ + 1 : 0;
+  if (settled_scans_ >= opt_.settle_scans) settling_ = false;
 }
 
 const std::vector<Eigen::Vector3f>& LidarInertialOdometry::deskew_and_downsample(const LidarScan& scan,
@@ -184,6 +199,7 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
   const LioState predicted = x_;
   UpdateReport rep = register_scan(scan, predicted);
   const bool registered = !rep.degenerate && rep.iterations > 0;
+  LioState prior_used = predicted;
   if (registered && standstill_refuted_by(predicted)) {
     // The scans so far were deskewed and registered at zero velocity while the vehicle moved. This
     // scan is registered again from its prediction redone with the velocity the registrations imply
@@ -199,8 +215,10 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
     x_.p_l_m = p_registered;
     set_motion_priors(opt_.refuted_standstill_sigma_vel_mps,
                       x_.g_l_mps2.norm() * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
-    const LioState reprior = x_;
-    rep = register_scan(scan, reprior);
+    prior_used = x_;
+    rep = register_scan(scan, prior_used);
+  } else if (registered) {
+    update_settling(prior_used);
   }
   if (registered || map_.empty()) {  // the first scan defines the origin
     t_last_position_fix_s_ = x_.t_s;
@@ -237,6 +255,7 @@ OdometrySample LidarInertialOdometry::make_output(const UpdateReport& rep) const
   o.cov_vel_l = cov.bottomRightCorner<3, 3>();
   o.degeneracy_min_eig = rep.min_eig_translation;
   o.degenerate = rep.degenerate;
+  o.settling = settling_;
   return o;
 }
 

@@ -48,12 +48,15 @@ class LidarInertialOdometry {
   const VoxelHashMap& map() const { return map_; }
   // The start was taken for a standstill and the first registrations refuted it (check_standstill).
   bool standstill_refuted() const { return standstill_refuted_; }
+  // After a start in motion: the registrations do not yet agree with the prediction (lio_options.h).
+  bool settling() const { return settling_; }
 
  private:
   void initialize(const StaticInitResult& r);
   OdometrySample make_output(const UpdateReport& rep) const;
   void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2);
   bool standstill_refuted_by(const LioState& predicted);
+  void update_settling(const LioState& prior);
   const std::vector<Eigen::Vector3f>& deskew_and_downsample(const LidarScan& scan, const NodeEndState& end);
   UpdateReport register_scan(const LidarScan& scan, const LioState& prior);
 
@@ -76,9 +79,11 @@ class LidarInertialOdometry {
   int standstill_checks_left_ = 0;
   bool standstill_refuted_ = false;
   Eigen::Vector3d p_last_position_fix_l_m_ = Eigen::Vector3d::Zero();
-  double t_last_position_fix_s_ = 0.0;  // last scan whose pose a registration fixed (or the map seed)  // the map holds sweeps deskewed with a guessed velocity
+  double t_last_position_fix_s_ = 0.0;  // last scan whose pose a registration fixed (or the map seed)
   double standstill_nis_ = 0.0;  // sum of the checked position corrections' NIS
   int standstill_dof_ = 0;
+  bool settling_ = false;
+  int settled_scans_ = 0;        // consecutive consistent registrations while settling
 };
 
 }  // namespace winta::est

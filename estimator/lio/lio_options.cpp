@@ -51,6 +51,8 @@ std::vector<std::string> LioOptions::validate() const {
   need(standstill_check_alpha > 0 && standstill_check_alpha < 0.5, "standstill_check_alpha must be in (0, 0.5)");
   need(init_moving_sigma_vel_mps > 0, "init_moving_sigma_vel_mps must be > 0");
   need(refuted_standstill_sigma_vel_mps > 0, "refuted_standstill_sigma_vel_mps must be > 0");
+  need(settle_scans >= 0, "settle_scans must be >= 0");
+  need(settle_alpha > 0 && settle_alpha < 0.5, "settle_alpha must be in (0, 0.5)");
   need(init_moving_sigma_gravity_tilt_rad > 0 && init_moving_sigma_gravity_tilt_rad < 1.0,
        "init_moving_sigma_gravity_tilt_rad must be in (0, 1)");
   need(init_sigma_gyro_bias_rad_s > 0, "init_sigma_gyro_bias_rad_s must be > 0");

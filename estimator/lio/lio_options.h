@@ -105,6 +105,12 @@ struct LioOptions {
   // it differs from the current one by up to a dt / 2 (0.3 m/s at 2 m/s^2 over 0.3 s) plus the
   // registration noise over dt (a few cm / 0.1-0.3 s).
   double refuted_standstill_sigma_vel_mps = 0.5;  // [m/s] that velocity's sigma; default 0.5
+  // After a start in motion the outputs are flagged `settling` (OdometrySample) until settle_scans
+  // consecutive non-degenerate registrations have position corrections whose NIS (3 dof, against
+  // the predicted covariance) is below the chi-square quantile at 1 - settle_alpha. Measured on
+  // seq003 moving starts: NIS 5-335 for ~2 s after a refuted standstill, then mostly < 2.
+  int settle_scans = 10;        // default 10 (1 s at 10 Hz)
+  double settle_alpha = 0.01;   // [-] default 0.01 (chi2(3) quantile 11.3)
 
   // Names every field that is out of range; empty when the options are usable.
   std::vector<std::string> validate() const;

@@ -31,6 +31,7 @@ std::vector<std::string> EstimatorOptions::validate() const {
     if (!(v >= 0.0) || !std::isfinite(v)) bad.push_back(std::string(name) + " must be >= 0");
   };
   nonneg(lio_velocity_correlation_s, "lio_velocity_correlation_s");
+  nonneg(lio_velocity_nis_gate, "lio_velocity_nis_gate");
   nonneg(lio_drift_yaw_rad2_per_m, "lio_drift_yaw_rad2_per_m");
   nonneg(lio_drift_pos_h_m2_per_m, "lio_drift_pos_h_m2_per_m");
   nonneg(lio_drift_pos_v_m2_per_m, "lio_drift_pos_v_m2_per_m");

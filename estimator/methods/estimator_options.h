@@ -69,6 +69,13 @@ struct EstimatorOptions {
   LioFusion lio_fusion = LioFusion::Velocity;  // Default velocity (the reason: math.md, "Baseline LIO fusion").
   LioPoseFusionOptions lio_pose;           // pose fusion only; its drift model is taken from lio_drift_* below
   bool lio_skip_degenerate = true;         // do not use samples flagged degenerate. Default true.
+  // Do not use samples the LIO flags `settling` (its registrations not yet consistent with its own
+  // prediction after a start in motion: OdometrySample::settling). Default true.
+  bool lio_skip_settling = true;
+  // Reject a LIO body-velocity update whose NIS (3 dof) exceeds this: a LIO that has lost its map
+  // (a velocity metres per second off with a centimetre-per-second sigma) must not pull a filter that
+  // GNSS holds. chi2(3) at 1 - 1e-4 = 21.1; 0 = off [-]. Default 21.1 (math.md, "LIO velocity gate").
+  double lio_velocity_nis_gate = 21.1;
 
   // --- lio_only: drift of the dead-reckoned LIO (random walk in distance; lio_drift_model.h) ---
   // Defaults: moment fits over 8 Mid-360 runs of building02/street02 (tools/calibrate_lio_drift.py,

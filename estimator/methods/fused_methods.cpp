@@ -142,13 +142,19 @@ struct FusedLoop {
   MethodResult& r;
   bool reanchor = false;  // a WinTA-GIL heading was injected: fix the l->n transform anew
   double last_lio_update_t = -1e300;
-  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_heading = 0;
+  int n_gnss = 0, n_gnss_gated = 0, n_lio = 0, n_lio_gated = 0, n_lio_settling = 0, n_heading = 0;
 };
 
 // A LIO output: to WinTA-GIL, then a body-velocity update (or, with pose fusion, an anchor or a
 // pose update) at most at lio_update_rate_hz.
 void on_lio(FusedLoop& f, const Ev& ev) {
   const OdometrySample& l = f.in.lio[ev.index];
+  // A settling LIO (after a start in motion) has not yet shown that its registrations agree with
+  // its own prediction: its velocity and pose are no measurement for any method yet.
+  if (f.o.lio_skip_settling && l.settling) {
+    ++f.n_lio_settling;
+    return;
+  }
   if (f.winta) f.winta->add_lio(l);
   if (!f.use_lio || ev.t_s <= f.t0 + kEps) return;
   if (f.o.lio_skip_degenerate && l.degenerate) return;
@@ -178,8 +184,13 @@ void on_lio(FusedLoop& f, const Ev& ev) {
   const Eigen::Matrix3d cov = f.o.lio_velocity_use_covariance
                                   ? lio_body_velocity_covariance(l, f.o.lio_velocity_sigma_mps, infl)
                                   : Eigen::Matrix3d::Identity() * std::pow(f.o.lio_velocity_sigma_mps, 2);
-  if (f.ekf.update_body_velocity(v_b, cov).applied) ++f.n_lio;
-  f.last_lio_update_t = ev.t_s;
+  const UpdateResult u = f.ekf.update_body_velocity(v_b, cov, f.o.lio_velocity_nis_gate);
+  if (u.applied) {
+    ++f.n_lio;
+    f.last_lio_update_t = ev.t_s;
+  } else {
+    ++f.n_lio_gated;
+  }
 }
 
 // A GNSS epoch: the position update (NIS-gated), then WinTA-GIL and its heading injection.
@@ -327,6 +338,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
   if (!h.empty()) return fail(ekf.nav().t_s, h);
   Event sum = make_event(ekf.nav().t_s, name, "summary");
   sum.values = {{"gnss_updates", loop.n_gnss}, {"gnss_rejected", loop.n_gnss_gated}, {"lio_updates", loop.n_lio},
+                {"lio_rejected", loop.n_lio_gated}, {"lio_settling_skipped", loop.n_lio_settling},
                 {"zupt_updates", n_zupt}, {"heading_updates", loop.n_heading},
                 {"gyro_bias_x_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.x() * kRadToDeg * 3600.0},
                 {"gyro_bias_y_deg_h", ekf.imu_errors().gyro_bias_b_rad_s.y() * kRadToDeg * 3600.0},

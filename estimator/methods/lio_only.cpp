@@ -1,12 +1,14 @@
 // lio_only: the LIO trajectory placed in n with the initial alignment only (the paper's
 // FAST-LIO column): R_n_l = Rz(psi0) with psi0 = prior body yaw - LIO body yaw at the start
-// epoch (the first usable GNSS epoch, as for the EKF), translation from that epoch's GNSS
+// epoch (the first usable GNSS epoch, as for the EKF, or the first after the LIO settled from a
+// start in motion: anchor_epoch), translation from that epoch's GNSS
 // position minus the rotated lever arm. No further correction. Its covariance is absolute: the
 // LIO's local covariance, the heading prior acting about the start point, the start fix, and the
 // drift accumulated since the start (random walk in distance, lio_drift_model.h).
 #include <algorithm>
 #include <cmath>
 
+#include "core/geodesy.h"
 #include "core/rotation.h"
 #include "estimator/methods/lio_drift_model.h"
 #include "estimator/methods/methods_internal.h"
@@ -26,6 +28,43 @@ std::pair<Eigen::Vector3d, Eigen::Quaterniond> lio_at(const std::vector<Odometry
   return {a.p_l_m + u * (b.p_l_m - a.p_l_m), a.q_l_b.slerp(u, b.q_l_b)};
 }
 
+// The GNSS epoch lio_only is aligned at: the filters' start epoch, or, when the LIO flags its first
+// outputs `settling` (a start in motion: their yaw and position carry the transient of a guessed
+// velocity), the first usable epoch at or after its first settled output. Aligning inside the
+// transient would freeze the transient's yaw error into the whole trajectory (math.md, "After a
+// refuted standstill", 4). Without a usable epoch after it, the start epoch.
+std::size_t anchor_epoch(const EstimatorInput& in, std::size_t start_index, GnssStatus min_status) {
+  const auto last = std::find_if(in.lio.rbegin(), in.lio.rend(), [](const OdometrySample& s) { return s.settling; });
+  if (last == in.lio.rend() || last == in.lio.rbegin()) return start_index;
+  const double t_settled = (last - 1)->t_s;
+  for (std::size_t i = start_index; i < in.gnss.size(); ++i) {
+    const GnssSample& g = in.gnss[i];
+    if (g.t_s >= t_settled - 1e-6 && static_cast<int>(g.status) >= static_cast<int>(min_status) &&
+        g.p_n_m.allFinite() && g.sigma_ned_m.allFinite())
+      return i;
+  }
+  return start_index;
+}
+
+// Yaw change of the body against north between t_a and t_b from the gyro increments (the fraction of
+// a sample inside the interval counted pro rata), starting from the attitude q_a in a level frame of
+// any yaw (the LIO's), whose roll and pitch make the body rates a yaw rate. The earth rate's vertical
+// component (the part that turns yaw, 0.02 deg in 7 s at 48 deg N) is removed; its horizontal part
+// and the transport rate move yaw only at second order. Carries the heading prior, a yaw at t_a, to a
+// later alignment epoch. The gyro bias is left in: a few deg/h over seconds is thousandths of a degree.
+double gyro_yaw_change(const std::vector<ImuSample>& imu, const Eigen::Quaterniond& q_a, double t_a, double t_b,
+                       double lat_rad) {
+  const Eigen::Vector3d omega_ie_vertical(0.0, 0.0, earth_rate_n_rad_s(lat_rad).z());
+  Eigen::Quaterniond q = q_a;
+  for (const ImuSample& s : imu) {
+    const double lo = std::max(s.t_s - s.dt_s, t_a), hi = std::min(s.t_s, t_b);
+    if (hi <= lo || !(s.dt_s > 0.0)) continue;
+    const Eigen::Vector3d dtheta = s.dtheta_b_rad * ((hi - lo) / s.dt_s) - q.conjugate() * omega_ie_vertical * (hi - lo);
+    q = (q * so3_exp(dtheta)).normalized();
+  }
+  return wrap_pi(yaw_from_quat(q) - yaw_from_quat(q_a));
+}
+
 }  // namespace
 
 MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
@@ -43,9 +82,18 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
     r.failure_reason = "initialization: " + init.reason;
     return r;
   }
-  const GnssSample& g0 = in.gnss[init.first_gnss_index];
+  const std::size_t i0 = o.lio_skip_settling ? anchor_epoch(in, init.first_gnss_index, o.min_update_status)
+                                             : init.first_gnss_index;
+  const GnssSample& g0 = in.gnss[i0];
   const auto [p_l0, q_l0] = lio_at(in.lio, g0.t_s);
-  const double psi0 = wrap_pi(in.heading_prior.yaw_rad - yaw_from_quat(q_l0));
+  // the prior is the yaw at the start epoch; aligned later, it is carried there by the gyro
+  const double t_prior = in.gnss[init.first_gnss_index].t_s;
+  const double yaw_prior_at_g0 =
+      i0 == init.first_gnss_index
+          ? in.heading_prior.yaw_rad
+          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, lio_at(in.lio, t_prior).second, t_prior, g0.t_s,
+                                                            in.origin.lat_rad);
+  const double psi0 = wrap_pi(yaw_prior_at_g0 - yaw_from_quat(q_l0));
   const Eigen::Matrix3d R_n_l = Eigen::AngleAxisd(psi0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // the IMU position at g0: antenna minus the lever arm rotated with the aligned LIO attitude
   const Eigen::Quaterniond q_n_b0 = Eigen::Quaterniond(R_n_l) * q_l0;
@@ -53,6 +101,7 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
   const Eigen::Vector3d t_n = p_n0 - R_n_l * p_l0;
   Event e = make_event(g0.t_s, "lio_only", "init", init.note);
   e.values["psi0_deg"] = psi0 * kRadToDeg;
+  e.values["aligned_after_settling"] = i0 != init.first_gnss_index ? 1.0 : 0.0;
   r.events.push_back(e);
 
   const double s2 = in.heading_prior.sigma_rad * in.heading_prior.sigma_rad;

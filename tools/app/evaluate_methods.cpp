@@ -1,6 +1,7 @@
 #include "app/evaluate_methods.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "evaluation/heading_observations.h"
 #include "evaluation/odometry_drift.h"
@@ -42,6 +43,12 @@ void add_odometry_health(const TruthTrajectory& truth, const std::vector<Odometr
   v["lio_final_position_error_m"] = d.final_position_error_m;
   v["lio_final_yaw_error_deg"] = d.final_yaw_error_deg;
   v["lio_segment_yaw_drift_deg_per_100m"] = d.segment_yaw_drift_deg_per_100m;
+  // when the odometry stopped flagging its outputs `settling` after a start in motion, from its
+  // first output (0: never flagged; NaN: still settling at the end)
+  const auto last = std::find_if(lio.rbegin(), lio.rend(), [](const OdometrySample& o) { return o.settling; });
+  v["lio_settling_s"] = last == lio.rend() ? 0.0
+                        : last == lio.rbegin() ? std::nan("")
+                                               : (last - 1)->t_s - lio.front().t_s;
 }
 
 void evaluate_against_truth(const Reference& ref, const SensorStreams& streams, const eval::EvaluationContext& ctx,

@@ -84,12 +84,12 @@ std::string lio_health_csv(const std::vector<OdometrySample>& lio) {
   std::ostringstream os;
   // velocity in l and the diagonal of its covariance (what the fused velocity update starts from)
   os << "t_s,degeneracy_min_eig,degenerate,trace_position_cov_m2,v_x_mps,v_y_mps,v_z_mps,var_v_x_m2ps2,var_v_y_m2ps2,"
-        "var_v_z_m2ps2\n";
+        "var_v_z_m2ps2,settling\n";
   char buf[256];
   for (const auto& o : lio) {
-    std::snprintf(buf, sizeof buf, "%.6f,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", o.t_s, o.degeneracy_min_eig,
+    std::snprintf(buf, sizeof buf, "%.6f,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n", o.t_s, o.degeneracy_min_eig,
                   o.degenerate ? 1 : 0, o.cov_pose.bottomRightCorner<3, 3>().trace(), o.v_l_mps.x(), o.v_l_mps.y(),
-                  o.v_l_mps.z(), o.cov_vel_l(0, 0), o.cov_vel_l(1, 1), o.cov_vel_l(2, 2));
+                  o.v_l_mps.z(), o.cov_vel_l(0, 0), o.cov_vel_l(1, 1), o.cov_vel_l(2, 2), o.settling ? 1 : 0);
     os << buf;
   }
   return os.str();

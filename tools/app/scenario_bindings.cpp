@@ -441,6 +441,10 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
           "lio_only: weight of a metre covered by a degenerate scan in the drift model [-]");
   b.field("lio_update_rate_hz", o.lio_update_rate_hz, kPos, "max LIO updates per second [Hz]");
   b.field("lio_skip_degenerate", o.lio_skip_degenerate, "skip degenerate LIO samples");
+  b.field("lio_skip_settling", o.lio_skip_settling,
+          "skip LIO samples flagged settling (registrations not yet consistent after a start in motion)");
+  b.field("lio_velocity_nis_gate", o.lio_velocity_nis_gate, kNonNeg,
+          "reject a LIO body-velocity update whose NIS (3 dof) exceeds this; 0 = off [-]");
   b.field("course_min_speed_mps", o.course_min_speed_mps, kPos, "gnss_only: course used above this speed [m/s]");
   b.object("ekf", o.ekf, bind_ekf, "INS/EKF noise model and initial uncertainty");
   b.object("init", o.init, bind_init, "initialization (static detection, levelling, in-motion alignment)");

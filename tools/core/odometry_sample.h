@@ -21,6 +21,10 @@ struct OdometrySample {
   Eigen::Matrix3d cov_vel_l = Eigen::Matrix3d::Zero();
   double degeneracy_min_eig = 0.0;  // smallest eigenvalue of the point-to-plane information (translation part)
   bool degenerate = false;          // the registration was ill-conditioned for this scan
+  // After a start in motion (no standstill, or one the scans refuted) the odometry's first outputs
+  // carry the transient of a guessed velocity; `settling` holds until its registrations have agreed
+  // with its own prediction for a while (LioOptions::settle_scans). Replayed trajectories: false.
+  bool settling = false;
 };
 
 }  // namespace winta

@@ -119,6 +119,8 @@ TEST(LidarInertialOdometry, StructuredRoomDriveStaysWithinDriftBound) {
   EXPECT_LT(std::abs(r.final_yaw_err_deg), 0.1);
   EXPECT_LT(r.max_tilt_err_deg, 0.2);
   EXPECT_LT(r.degenerate, static_cast<int>(r.out.size()) / 2);
+  // A seen standstill is no start in motion: no output is flagged settling.
+  for (const auto& o : r.out) EXPECT_FALSE(o.settling) << "t = " << o.t_s;
   // The covariance is a proper 6x6 SPD matrix with a small, non-zero position part (Eq. (11) uses its trace).
   const auto& P = r.out.back().cov_pose;
   const double tr_pos = P.bottomRightCorner<3, 3>().trace();
@@ -162,6 +164,16 @@ TEST(LidarInertialOdometry, MovingStartRecoversTiltThroughTheGravityState) {
               late_speed_err, late_yaw_err);
   EXPECT_GT(tilt_deg(first), 1.0);                   // the defect is exercised: levelled over motion
   EXPECT_GT(std::sqrt(first.cov_vel_l(0, 0)), 1.0);  // and the start is not taken for a standstill
+  // The guessed start velocity's transient is flagged until the registrations agree with the
+  // prediction for LioOptions::settle_scans scans, and then never again.
+  EXPECT_TRUE(first.settling);
+  std::size_t settled = 0;
+  while (settled < r.out.size() && r.out[settled].settling) ++settled;
+  ASSERT_LT(settled, r.out.size()) << "the LIO never settled";
+  std::printf("[moving start] settled at %.2f s\n", r.out[settled].t_s);
+  EXPECT_GE(static_cast<int>(settled), LioOptions{}.settle_scans - 1);
+  EXPECT_LT(r.out[settled].t_s, 5.0);
+  for (std::size_t i = settled; i < r.out.size(); ++i) EXPECT_FALSE(r.out[i].settling) << "t = " << r.out[i].t_s;
   EXPECT_LT(late_tilt, 0.3);
   EXPECT_LT(late_speed_err, 0.05);
   EXPECT_LT(late_yaw_err, 0.3);

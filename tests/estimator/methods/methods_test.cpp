@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -116,6 +117,50 @@ TEST(Methods, LioOnlyWithExactPriorAndPerfectLioReproducesTruth) {
   }
 }
 
+TEST(Methods, LioOnlyIsAlignedAfterTheLioSettled) {
+  // A start in motion: the LIO's outputs until 12 s are flagged settling and carry a 4 deg yaw
+  // error (the transient), the later ones are perfect. lio_only must align at the first GNSS epoch
+  // after the LIO settled, with the prior (a yaw at the start epoch) carried there by the gyro
+  // through the turns after 5 s: from 12 s on it reproduces the truth (up to the transport rate). Aligned at the start
+  // epoch instead (lio_skip_settling off), the transient's 4 deg stay in the whole trajectory.
+  Fixture f = make_fixture(false);
+  f.input.heading_prior.sigma_rad = 0.0;
+  const Eigen::Quaterniond planted(Eigen::AngleAxisd(4.0 * kDegToRad, Eigen::Vector3d::UnitZ()));
+  for (auto& l : f.input.lio)
+    if (l.t_s < 12.0) {
+      l.settling = true;
+      l.q_l_b = planted * l.q_l_b;
+    }
+  auto worst_yaw_after = [&](const MethodResult& r, double t_from) {
+    double worst = 0.0;
+    for (const PoseSample& p : r.trajectory.samples)
+      if (p.t_s >= t_from)
+        worst = std::max(worst, std::abs(wrap_pi(yaw_from_quat(p.q_n_b) - yaw_from_quat(truth_at(f.drive, p.t_s).q_n_b))));
+    return worst * kRadToDeg;
+  };
+  const MethodResult aligned = run_method(MethodId::LioOnly, f.input, EstimatorOptions{});
+  ASSERT_FALSE(aligned.failed) << aligned.failure_reason;
+  EstimatorOptions early;
+  early.lio_skip_settling = false;
+  const MethodResult at_start = run_method(MethodId::LioOnly, f.input, early);
+  ASSERT_FALSE(at_start.failed) << at_start.failure_reason;
+  std::printf("lio_only yaw error after 12 s: aligned after settling %.2e deg, at the start epoch %.3f deg\n",
+              worst_yaw_after(aligned, 12.0), worst_yaw_after(at_start, 12.0));
+  // the carry-forward ignores the transport rate (v tan(lat) / R ~ 2e-6 rad/s: 7e-4 deg over 7 s)
+  EXPECT_LT(worst_yaw_after(aligned, 12.0), 1e-3);
+  EXPECT_NEAR(worst_yaw_after(at_start, 12.0), 4.0, 1e-6);
+  // the residual yaw turns the trajectory about the alignment point: the position error is that yaw
+  // times the distance from it (plus the fix's rounding), nothing more
+  const double residual_yaw_rad = worst_yaw_after(aligned, 12.0) * kDegToRad;
+  const PoseSample* anchor = nullptr;
+  for (const PoseSample& p : aligned.trajectory.samples) {
+    if (p.t_s < 12.0) continue;
+    if (!anchor) anchor = &p;
+    const double lever_m = (p.p_n_m - anchor->p_n_m).norm();
+    ASSERT_LT((p.p_n_m - truth_at(f.drive, p.t_s).p_n_m).norm(), 1e-6 + 1.01 * residual_yaw_rad * lever_m) << p.t_s;
+  }
+}
+
 TEST(Methods, LioOnlyCovarianceOnAStraightDriveIsTheDriftModelClosedForm) {
   // no turns: after the static start the drive is a straight line at yaw0; exact prior (sigma 0),
   // perfect LIO with cov_pose = 1e-6 I; GNSS sigma (1, 1, 2) cm at the start epoch
@@ -151,9 +196,12 @@ TEST(Methods, LioOnlyCovarianceOnAStraightDriveIsTheDriftModelClosedForm) {
 TEST(Methods, FusedLioVelocityUpdateIsWeightedByTheLioVelocityCovariance) {
   // A LIO velocity with a 0.3 m/s sideways error: with its true (huge) covariance reported the
   // baseline must ignore it (equal to gnss_ins); with no covariance reported (floor 0.05 m/s
-  // alone) the same error pulls the baseline off.
+  // alone) the same error pulls the baseline off. The NIS gate is off: at the floor the 0.3 m/s error
+  // is 6 sigma, which the gate rejects (LioVelocityGateRejectsALostLio); this test is the weighting.
   Fixture f = make_fixture(true);
   for (auto& l : f.input.lio) l.v_l_mps += l.q_l_b * Eigen::Vector3d(0.0, 0.3, 0.0);
+  EstimatorOptions o;
+  o.lio_velocity_nis_gate = 0.0;
   const MethodResult ins = run_method(MethodId::GnssIns, f.input, EstimatorOptions{});
   ASSERT_FALSE(ins.failed);
   auto max_diff = [&](const MethodResult& r) {
@@ -164,8 +212,8 @@ TEST(Methods, FusedLioVelocityUpdateIsWeightedByTheLioVelocityCovariance) {
   };
   Fixture big = f;
   for (auto& l : big.input.lio) l.cov_vel_l = Eigen::Matrix3d::Identity() * 1e8;
-  const MethodResult r_big = run_method(MethodId::Baseline, big.input, EstimatorOptions{});
-  const MethodResult r_floor = run_method(MethodId::Baseline, f.input, EstimatorOptions{});
+  const MethodResult r_big = run_method(MethodId::Baseline, big.input, o);
+  const MethodResult r_floor = run_method(MethodId::Baseline, f.input, o);
   ASSERT_FALSE(r_big.failed || r_floor.failed);
   ASSERT_EQ(r_big.trajectory.samples.size(), ins.trajectory.samples.size());
   std::printf("baseline vs gnss_ins, max position difference: LIO cov 1e8 %.2e m, floor only %.3f m\n", max_diff(r_big),
@@ -235,6 +283,81 @@ TEST(Methods, BaselineUsesLioPositionDifferencesWhenNoVelocityIsGiven) {
   for (const PoseSample& p : r.trajectory.samples)
     worst_v = std::max(worst_v, (p.v_n_mps - truth_at(f.drive, p.t_s).v_n_mps).norm());
   EXPECT_LT(worst_v, 0.1);
+}
+
+double summary_value(const MethodResult& r, const std::string& key) {
+  for (const Event& e : r.events)
+    if (e.kind == "summary") return e.values.at(key);
+  ADD_FAILURE() << "no summary event";
+  return std::nan("");
+}
+
+double worst_position_error(const MethodResult& r, const test::SyntheticDrive& d) {
+  double worst = 0.0;
+  for (const PoseSample& p : r.trajectory.samples) worst = std::max(worst, (p.p_n_m - truth_at(d, p.t_s).p_n_m).norm());
+  return worst;
+}
+
+TEST(Methods, SettlingLioSamplesAreNoMeasurement) {
+  // The LIO flags its outputs `settling` after a start in motion: the fused methods must use none of
+  // them. Planted: a 3 m/s sideways velocity error on every settling sample (t < 20 s). With the
+  // default the Baseline equals the run on the LIO without those samples; told to use them, it is
+  // pulled off.
+  Fixture f = make_fixture(true);
+  Fixture cut = f;
+  cut.input.lio.clear();
+  int n_settling = 0;
+  for (auto& l : f.input.lio) {
+    if (l.t_s >= 20.0) {
+      cut.input.lio.push_back(l);
+      continue;
+    }
+    l.settling = true;
+    l.v_l_mps += l.q_l_b * Eigen::Vector3d(0.0, 3.0, 0.0);
+    ++n_settling;
+  }
+  const MethodResult skipped = run_method(MethodId::Baseline, f.input, EstimatorOptions{});
+  const MethodResult without = run_method(MethodId::Baseline, cut.input, EstimatorOptions{});
+  ASSERT_FALSE(skipped.failed || without.failed);
+  ASSERT_EQ(skipped.trajectory.samples.size(), without.trajectory.samples.size());
+  double diff = 0.0;
+  for (std::size_t i = 0; i < skipped.trajectory.samples.size(); ++i)
+    diff = std::max(diff, (skipped.trajectory.samples[i].p_n_m - without.trajectory.samples[i].p_n_m).norm());
+  EXPECT_LT(diff, 1e-9);
+  EXPECT_EQ(summary_value(skipped, "lio_settling_skipped"), n_settling);
+  EstimatorOptions use;
+  use.lio_skip_settling = false;
+  use.lio_velocity_nis_gate = 0.0;
+  const MethodResult used = run_method(MethodId::Baseline, f.input, use);
+  ASSERT_FALSE(used.failed);
+  std::printf("settling samples: worst position error skipped %.4f m, used %.4f m\n",
+              worst_position_error(skipped, f.drive), worst_position_error(used, f.drive));
+  EXPECT_GT(worst_position_error(used, f.drive), 10.0 * worst_position_error(skipped, f.drive));
+}
+
+TEST(Methods, LioVelocityGateRejectsALostLio) {
+  // From 30 s on the LIO reports a velocity 3 m/s sideways with its usual (floored, 5 cm/s) sigma, as a
+  // LIO that lost its map does. GNSS (1 cm, 1 Hz) holds the filter, so the NIS gate must reject those
+  // updates and keep the Baseline near the truth; without the gate they pull it off.
+  Fixture f = make_fixture(true);
+  int n_lost = 0;
+  for (auto& l : f.input.lio)
+    if (l.t_s >= 30.0) {
+      l.v_l_mps += l.q_l_b * Eigen::Vector3d(0.0, 3.0, 0.0);
+      ++n_lost;
+    }
+  const MethodResult gated = run_method(MethodId::Baseline, f.input, EstimatorOptions{});
+  EstimatorOptions off;
+  off.lio_velocity_nis_gate = 0.0;
+  const MethodResult ungated = run_method(MethodId::Baseline, f.input, off);
+  ASSERT_FALSE(gated.failed || ungated.failed);
+  const double e_gated = worst_position_error(gated, f.drive), e_ungated = worst_position_error(ungated, f.drive);
+  std::printf("lost LIO: %d samples; rejected %.0f; worst position error gated %.4f m, ungated %.4f m\n", n_lost,
+              summary_value(gated, "lio_rejected"), e_gated, e_ungated);
+  EXPECT_GE(summary_value(gated, "lio_rejected"), 0.95 * n_lost);
+  EXPECT_EQ(summary_value(ungated, "lio_rejected"), 0.0);
+  EXPECT_LT(e_gated, 0.1);
+  EXPECT_GT(e_ungated, 5.0 * e_gated);
 }
 
 TEST(Methods, NanInputIsReportedAsFailureNotCrash) {
