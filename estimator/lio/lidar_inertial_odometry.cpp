@@ -137,9 +137,9 @@ bool LidarInertialOdometry::standstill_refuted_by(const LioState& predicted) {
 // scans neither count nor reset (their correction says little either way).
 void LidarInertialOdometry::update_settling(const LioState& prior) {
   if (!settling_) return;
-  const Eigen::Vector3d dp = x_.p_l_m - prior.p_l_m;
-  const double nis = dp.dot(prior.P.block<3, 3>(kPos, kPos).ldlt().solve(dp));
-  settled_scans_ = nis < chi_square_quantile(3, opt_.settle_alpha) ? settled_scans_ + 1 : 0;
+  const Eigen::Matrix<double, 6, 1> d = boxminus(x_, prior).head<6>();
+  const double nis = d.dot(prior.P.topLeftCorner<6, 6>().ldlt().solve(d));
+  settled_scans_ = nis < chi_square_quantile(6, opt_.settle_alpha) ? settled_scans_ + 1 : 0;
   if (settled_scans_ >= opt_.settle_scans) settling_ = false;
 }
 

@@ -106,11 +106,12 @@ struct LioOptions {
   // registration noise over dt (a few cm / 0.1-0.3 s).
   double refuted_standstill_sigma_vel_mps = 0.5;  // [m/s] that velocity's sigma; default 0.5
   // After a start in motion the outputs are flagged `settling` (OdometrySample) until settle_scans
-  // consecutive non-degenerate registrations have position corrections whose NIS (3 dof, against
-  // the predicted covariance) is below the chi-square quantile at 1 - settle_alpha. Measured on
-  // seq003 moving starts: NIS 5-335 for ~2 s after a refuted standstill, then mostly < 2.
+  // consecutive non-degenerate registrations have pose corrections (rotation and position, 6 dof)
+  // whose NIS against the predicted covariance is below the chi-square quantile at 1 - settle_alpha.
+  // Rotation counts: a LIO can keep its positions consistent while its yaw turns against its own
+  // prediction (math.md, "After a refuted standstill", 4).
   int settle_scans = 10;        // default 10 (1 s at 10 Hz)
-  double settle_alpha = 0.01;   // [-] default 0.01 (chi2(3) quantile 11.3)
+  double settle_alpha = 0.01;   // [-] default 0.01 (chi2(6) quantile 16.8)
 
   // Names every field that is out of range; empty when the options are usable.
   std::vector<std::string> validate() const;

@@ -47,22 +47,24 @@ std::size_t anchor_epoch(const EstimatorInput& in, std::size_t start_index, Gnss
 }
 
 // Yaw change of the body against north between t_a and t_b from the gyro increments (the fraction of
-// a sample inside the interval counted pro rata), starting from the attitude q_a in a level frame of
-// any yaw (the LIO's), whose roll and pitch make the body rates a yaw rate. The earth rate's vertical
-// component (the part that turns yaw, 0.02 deg in 7 s at 48 deg N) is removed; its horizontal part
-// and the transport rate move yaw only at second order. Carries the heading prior, a yaw at t_a, to a
-// later alignment epoch. The gyro bias is left in: a few deg/h over seconds is thousandths of a degree.
-double gyro_yaw_change(const std::vector<ImuSample>& imu, const Eigen::Quaterniond& q_a, double t_a, double t_b,
+// a sample inside the interval counted pro rata). The increments are applied backwards from q_b, the
+// attitude at t_b in a level frame of any yaw (the settled LIO's), whose roll and pitch make the
+// body rates a yaw rate: the attitude at t_a is that of a LIO still settling (seq003 moving run 15:
+// pitch 57 deg at 2 s), too wrong to start from. The earth rate's vertical component (the part that
+// turns yaw, 0.02 deg in 7 s at 48 deg N) is removed; its horizontal part and the transport rate move
+// yaw only at second order. Carries the heading prior, a yaw at t_a, to a later alignment epoch. The
+// gyro bias is left in: a few deg/h over seconds is thousandths of a degree.
+double gyro_yaw_change(const std::vector<ImuSample>& imu, const Eigen::Quaterniond& q_b, double t_a, double t_b,
                        double lat_rad) {
   const Eigen::Vector3d omega_ie_vertical(0.0, 0.0, earth_rate_n_rad_s(lat_rad).z());
-  Eigen::Quaterniond q = q_a;
-  for (const ImuSample& s : imu) {
-    const double lo = std::max(s.t_s - s.dt_s, t_a), hi = std::min(s.t_s, t_b);
-    if (hi <= lo || !(s.dt_s > 0.0)) continue;
-    const Eigen::Vector3d dtheta = s.dtheta_b_rad * ((hi - lo) / s.dt_s) - q.conjugate() * omega_ie_vertical * (hi - lo);
-    q = (q * so3_exp(dtheta)).normalized();
+  Eigen::Quaterniond q = q_b;
+  for (auto s = imu.rbegin(); s != imu.rend(); ++s) {
+    const double lo = std::max(s->t_s - s->dt_s, t_a), hi = std::min(s->t_s, t_b);
+    if (hi <= lo || !(s->dt_s > 0.0)) continue;
+    const Eigen::Vector3d dtheta = s->dtheta_b_rad * ((hi - lo) / s->dt_s) - q.conjugate() * omega_ie_vertical * (hi - lo);
+    q = (q * so3_exp(-dtheta)).normalized();
   }
-  return wrap_pi(yaw_from_quat(q) - yaw_from_quat(q_a));
+  return wrap_pi(yaw_from_quat(q_b) - yaw_from_quat(q));
 }
 
 }  // namespace
@@ -91,8 +93,7 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
   const double yaw_prior_at_g0 =
       i0 == init.first_gnss_index
           ? in.heading_prior.yaw_rad
-          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, lio_at(in.lio, t_prior).second, t_prior, g0.t_s,
-                                                            in.origin.lat_rad);
+          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, q_l0, t_prior, g0.t_s, in.origin.lat_rad);
   const double psi0 = wrap_pi(yaw_prior_at_g0 - yaw_from_quat(q_l0));
   const Eigen::Matrix3d R_n_l = Eigen::AngleAxisd(psi0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // the IMU position at g0: antenna minus the lever arm rotated with the aligned LIO attitude

@@ -159,6 +159,27 @@ TEST(Methods, LioOnlyIsAlignedAfterTheLioSettled) {
     const double lever_m = (p.p_n_m - anchor->p_n_m).norm();
     ASSERT_LT((p.p_n_m - truth_at(f.drive, p.t_s).p_n_m).norm(), 1e-6 + 1.01 * residual_yaw_rad * lever_m) << p.t_s;
   }
+  // A transient that tilts the LIO as a moving start's does (seq003 moving run 15: 57 deg pitch at
+  // 2 s): the carry-forward must take roll and pitch from the settled end, not from the transient.
+  Fixture tilted = make_fixture(false);
+  tilted.input.heading_prior.sigma_rad = 0.0;
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(30.0 * kDegToRad, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(15.0 * kDegToRad, Eigen::Vector3d::UnitX()));
+  for (auto& l : tilted.input.lio)
+    if (l.t_s < 12.0) {
+      l.settling = true;
+      l.q_l_b = tilt * l.q_l_b;
+    }
+  const MethodResult carried = run_method(MethodId::LioOnly, tilted.input, EstimatorOptions{});
+  ASSERT_FALSE(carried.failed) << carried.failure_reason;
+  double worst_tilted = 0.0;
+  for (const PoseSample& p : carried.trajectory.samples)
+    if (p.t_s >= 12.0)
+      worst_tilted = std::max(worst_tilted, std::abs(wrap_pi(yaw_from_quat(p.q_n_b) -
+                                                             yaw_from_quat(truth_at(tilted.drive, p.t_s).q_n_b))));
+  std::printf("lio_only yaw error after 12 s with a 30 deg pitch, 15 deg roll transient: %.2e deg\n",
+              worst_tilted * kRadToDeg);
+  EXPECT_LT(worst_tilted * kRadToDeg, 1e-3);
 }
 
 TEST(Methods, LioOnlyCovarianceOnAStraightDriveIsTheDriftModelClosedForm) {
