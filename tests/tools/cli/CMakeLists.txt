@@ -47,6 +47,13 @@ add_test(NAME cli_stress_scenarios
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_stress_scenarios PROPERTIES LABELS integration TIMEOUT 900)
 
+# Starts in motion whose LIO transient broke the fused filters (issue 23): guarded, no divergence;
+# unguarded, the known failures.
+add_test(NAME cli_moving_start_cases
+  COMMAND /usr/bin/python3 ${_cli}/moving_start_cases.py $<TARGET_FILE:winta> ${PROJECT_SOURCE_DIR}/scenarios/paper/seq003.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_moving_start_cases PROPERTIES LABELS integration TIMEOUT 600)
+
 # Black-box mutational fuzzing of `winta validate` (fuzz/fuzz_cli.py): the real binary end to end,
 # including the route-in-world check that fuzz_scenario_loader leaves out; a fixed seed and input
 # count, so a finding reproduces. Exit codes other than 0/2, or exit 2 without a file name, fail.
