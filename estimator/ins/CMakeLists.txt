@@ -8,6 +8,7 @@ add_library(winta_ins STATIC
   motion_alignment.cpp
   covariance_utils.cpp
   nhc_update.cpp
+  gyro_yaw_change.cpp
 )
 winta_target_defaults(winta_ins)
 target_link_libraries(winta_ins PUBLIC winta_core Eigen3::Eigen)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/rotation.h"
+#include "estimator/ins/gyro_yaw_change.h"
 
 namespace winta::est {
 
@@ -84,11 +85,27 @@ struct LevelledStart {
   NavState x0;  // position filled in by the caller
   ImuErrors errors0;
   double roll_pitch_sigma_deg = 0.0, velocity_sigma_mps = 0.0, yaw_sigma_rad = 0.0;
+  // attitude while standing (the Earth rate removed from the static gyro mean is seen in it)
+  Eigen::Matrix3d C_n_b_standstill = Eigen::Matrix3d::Identity();
   std::string note;
 };
 
 Eigen::Vector3d static_gyro_bias(const LocalNedFrame& frame, const Eigen::Matrix3d& C_n_b, const StaticStart& st) {
   return st.mean_omega_b_rad_s - C_n_b.transpose() * earth_rate_n_rad_s(frame.origin().lat_rad);
+}
+
+// The attitude of a standstill that ended before the first fix: level from the static mean, and the
+// prior (a yaw at the fix t_fix) carried back over the drive since the motion onset by the gyro,
+// integrated forwards from the standstill's level attitude (math.md, Initialization 3). With the
+// prior's yaw instead, a turn between standstill and fix rotates the horizontal Earth rate removed
+// from the gyro mean: 2 |w_ie| cos(lat) sin(turn / 2) of x/y bias error, 4.4e-5 rad/s (9 deg/h) for a
+// 90 deg turn at 30 deg N, held with the static mean's sigma of a few 0.1 deg/h.
+Eigen::Matrix3d standstill_attitude(const LocalNedFrame& frame, const std::vector<ImuSample>& imu,
+                                    const StaticStart& st, double yaw_at_fix_rad, double t_fix_s) {
+  const auto [roll, pitch] = level_from_specific_force(st.mean_f_b_mps2);
+  const Eigen::Quaterniond q0 = quat_from_euler(roll, pitch, 0.0);
+  const double turn = gyro_yaw_change(imu, q0, st.t_end_s, t_fix_s, frame.origin().lat_rad, YawAnchor::AtStart);
+  return quat_from_euler(roll, pitch, wrap_pi(yaw_at_fix_rad - turn)).toRotationMatrix();
 }
 
 // At rest at the first fix: level from the static mean, zero velocity.
@@ -101,7 +118,8 @@ LevelledStart start_static(const LocalNedFrame& frame, const std::vector<GnssSam
   const auto [roll, pitch] = level_from_specific_force(st.mean_f_b_mps2);
   s.x0.t_s = g0.t_s;
   s.x0.q_n_b = quat_from_euler(roll, pitch, heading.yaw_rad);
-  if (o.init_gyro_bias) s.errors0.gyro_bias_b_rad_s = static_gyro_bias(frame, s.x0.q_n_b.toRotationMatrix(), st);
+  s.C_n_b_standstill = s.x0.q_n_b.toRotationMatrix();
+  if (o.init_gyro_bias) s.errors0.gyro_bias_b_rad_s = static_gyro_bias(frame, s.C_n_b_standstill, st);
   s.roll_pitch_sigma_deg = ekf.init_roll_pitch_sigma_deg;
   s.velocity_sigma_mps = ekf.init_velocity_sigma_mps;
   s.yaw_sigma_rad = heading.sigma_rad;
@@ -118,9 +136,9 @@ LevelledStart start_in_motion(const LocalNedFrame& frame, const std::vector<ImuS
   const std::string why_not_static = st.found ? "static start ended before the first fix"
                                               : "no static start (" + st.end_reason + ")";
   Eigen::Vector3d bg = Eigen::Vector3d::Zero();
-  if (st.found && o.init_gyro_bias) {  // the static mean still holds: the level attitude is unknown here, the
-    const Eigen::Matrix3d C = quat_from_euler(0, 0, heading.yaw_rad).toRotationMatrix();  // Earth rate barely
-    bg = static_gyro_bias(frame, C, st);                                                  // depends on it
+  if (st.found) {  // the static mean still holds, seen in the standstill's own attitude
+    s.C_n_b_standstill = standstill_attitude(frame, imu, st, heading.yaw_rad, gnss[i0].t_s);
+    if (o.init_gyro_bias) bg = static_gyro_bias(frame, s.C_n_b_standstill, st);
   }
   s.errors0.gyro_bias_b_rad_s = bg;
   s.velocity_sigma_mps = o.moving_velocity_sigma_mps;
@@ -200,8 +218,7 @@ Initialization initialize_navigation(const LocalNedFrame& frame, const std::vect
                                         ? Eigen::Vector3d::Constant(ekf.init_position_sigma_m)
                                         : Eigen::Vector3d(g.sigma_ned_m);
   init.P0 = initial_covariance(e, pos_sigma, start.yaw_sigma_rad);
-  if (st.found && o.init_gyro_bias)
-    static_gyro_bias_covariance(frame, init.x0.q_n_b.toRotationMatrix(), st, ekf, init.P0);
+  if (st.found && o.init_gyro_bias) static_gyro_bias_covariance(frame, start.C_n_b_standstill, st, ekf, init.P0);
   // the position came from the antenna fix through the lever arm and the attitude estimate
   couple_lever_arm_to_position(init.P0, init.x0.q_n_b.toRotationMatrix() * mounting.p_b_antenna_m);
   init.ok = true;

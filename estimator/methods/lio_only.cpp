@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/geodesy.h"
 #include "core/rotation.h"
+#include "estimator/ins/gyro_yaw_change.h"
 #include "estimator/methods/lio_drift_model.h"
 #include "estimator/methods/methods_internal.h"
 
@@ -46,27 +46,6 @@ std::size_t anchor_epoch(const EstimatorInput& in, std::size_t start_index, Gnss
   return start_index;
 }
 
-// Yaw change of the body against north between t_a and t_b from the gyro increments (the fraction of
-// a sample inside the interval counted pro rata). The increments are applied backwards from q_b, the
-// attitude at t_b in a level frame of any yaw (the settled LIO's), whose roll and pitch make the
-// body rates a yaw rate: the attitude at t_a is that of a LIO still settling (seq003 moving run 15:
-// pitch 57 deg at 2 s), too wrong to start from. The earth rate's vertical component (the part that
-// turns yaw, 0.02 deg in 7 s at 48 deg N) is removed; its horizontal part and the transport rate move
-// yaw only at second order. Carries the heading prior, a yaw at t_a, to a later alignment epoch. The
-// gyro bias is left in: a few deg/h over seconds is thousandths of a degree.
-double gyro_yaw_change(const std::vector<ImuSample>& imu, const Eigen::Quaterniond& q_b, double t_a, double t_b,
-                       double lat_rad) {
-  const Eigen::Vector3d omega_ie_vertical(0.0, 0.0, earth_rate_n_rad_s(lat_rad).z());
-  Eigen::Quaterniond q = q_b;
-  for (auto s = imu.rbegin(); s != imu.rend(); ++s) {
-    const double lo = std::max(s->t_s - s->dt_s, t_a), hi = std::min(s->t_s, t_b);
-    if (hi <= lo || !(s->dt_s > 0.0)) continue;
-    const Eigen::Vector3d dtheta = s->dtheta_b_rad * ((hi - lo) / s->dt_s) - q.conjugate() * omega_ie_vertical * (hi - lo);
-    q = (q * so3_exp(-dtheta)).normalized();
-  }
-  return wrap_pi(yaw_from_quat(q_b) - yaw_from_quat(q));
-}
-
 }  // namespace
 
 MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
@@ -88,12 +67,14 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
                                              : init.first_gnss_index;
   const GnssSample& g0 = in.gnss[i0];
   const auto [p_l0, q_l0] = lio_at(in.lio, g0.t_s);
-  // the prior is the yaw at the start epoch; aligned later, it is carried there by the gyro
+  // the prior is the yaw at the start epoch; aligned later, it is carried there by the gyro, backwards
+  // from the settled attitude at g0 (the start epoch's is the transient's: seq003 moving run 15 has a
+  // 57 deg pitch there, which turned a 90 deg turn into 102.5 deg integrated forwards)
   const double t_prior = in.gnss[init.first_gnss_index].t_s;
   const double yaw_prior_at_g0 =
       i0 == init.first_gnss_index
           ? in.heading_prior.yaw_rad
-          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, q_l0, t_prior, g0.t_s, in.origin.lat_rad);
+          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, q_l0, t_prior, g0.t_s, in.origin.lat_rad, YawAnchor::AtEnd);
   const double psi0 = wrap_pi(yaw_prior_at_g0 - yaw_from_quat(q_l0));
   const Eigen::Matrix3d R_n_l = Eigen::AngleAxisd(psi0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // the IMU position at g0: antenna minus the lever arm rotated with the aligned LIO attitude

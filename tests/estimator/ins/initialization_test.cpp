@@ -1,8 +1,12 @@
 // Common initialization: static detection, levelling, gyro bias, lever arm, IMU splitting.
 #include "estimator/ins/initialization.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
+#include "core/geodesy.h"
 #include "core/rotation.h"
 #include "core/random.h"
 #include "estimator/ins/test_drive.h"
@@ -66,6 +70,48 @@ TEST(Initialization, DetectsStaticStartLevelsAndRemovesGyroBias) {
   EXPECT_LT((init.P0.block<3, 3>(BG_ID, PHI_ID) - A * P_phi).norm(), 1e-20);
   // far below the 50 deg/h turn-on prior it replaces
   EXPECT_LT(std::sqrt(init.P0(BG_ID + 2, BG_ID + 2)), 0.2 * 50.0 * kDegToRad / 3600.0);
+}
+
+// A standstill that ends before the first fix (seq003: the SUV stands 5 s, drives, and the first
+// fix comes at 18 s): the gyro mean of the standstill holds the Earth rate as seen in the
+// standstill's heading, not in the prior's heading at the fix. Here the drive turns ~36 deg between
+// the motion onset (10 s) and the first fix (15 s); the bias must come out as planted, not rotated
+// by the turn (the prior's heading would leave 2 |w_ie| cos(lat) sin(turn / 2) ~ 4e-5 rad/s).
+TEST(Initialization, AStandstillBeforeTheFirstFixRemovesTheEarthRateInItsOwnHeading) {
+  test::DriveProfile prof;
+  prof.static_s = 5.0;
+  prof.accel_s = 5.0;
+  prof.total_s = 30.0;
+  test::SyntheticDrive d = test::make_drive(prof);
+  const Eigen::Vector3d bg(2e-5, -1e-5, 3e-5);  // a few deg/h
+  for (auto& s : d.imu) s.dtheta_b_rad += bg * s.dt_s;
+  auto gnss = test::make_gnss<Rng>(d, Eigen::Vector3d::Zero(), 1.0, Eigen::Vector3d(0.01, 0.01, 0.02), nullptr);
+  const double t_fix = 15.0;
+  gnss.erase(gnss.begin(), std::find_if(gnss.begin(), gnss.end(), [&](const GnssSample& g) { return g.t_s >= t_fix - 1e-9; }));
+  const NavState& at_fix = d.truth[static_cast<std::size_t>(t_fix * prof.rate_hz)];
+  const double turn = wrap_pi(yaw_from_quat(at_fix.q_n_b) - prof.yaw0_rad);
+  ASSERT_GT(std::abs(turn), 0.35);  // the drive turns between standstill and fix
+  const InitialHeading h{yaw_from_quat(at_fix.q_n_b), 0.01};
+  const Initialization init = initialize_navigation(LocalNedFrame(d.origin), d.imu, gnss, Mounting{}, h,
+                                                    InitOptions{}, EkfOptions{});
+  ASSERT_TRUE(init.ok) << init.reason;
+  ASSERT_TRUE(init.static_start.found);
+  ASSERT_TRUE(init.in_motion) << init.note;
+  const Eigen::Vector3d w_ie = earth_rate_n_rad_s(LocalNedFrame(d.origin).origin().lat_rad);
+  const Eigen::Matrix3d C_stand = quat_from_euler(0.0, 0.0, prof.yaw0_rad).toRotationMatrix();
+  const Eigen::Matrix3d C_fix = quat_from_euler(0.0, 0.0, h.yaw_rad).toRotationMatrix();
+  const double prior_heading_error = ((C_stand - C_fix).transpose() * w_ie).norm();
+  const double error = (init.errors0.gyro_bias_b_rad_s - bg).norm();
+  std::printf("gyro bias error %.2e rad/s (with the prior's heading it would be %.2e)\n", error, prior_heading_error);
+  EXPECT_GT(prior_heading_error, 3e-5);
+  EXPECT_LT(error, 1e-6);
+  // the bias covariance is the static mean's, seen in the standstill's attitude
+  const Eigen::Matrix3d A = -C_stand.transpose() * skew(w_ie);
+  const Eigen::Matrix3d P_phi = init.P0.block<3, 3>(PHI_ID, PHI_ID);
+  const double T = init.static_start.t_end_s - init.static_start.t_begin_s;
+  const double arw = EkfOptions{}.gyro_arw_deg_sqrt_h * kDegToRad / 60.0;
+  const Eigen::Matrix3d P_bb = A * P_phi * A.transpose() + arw * arw / T * Eigen::Matrix3d::Identity();
+  EXPECT_LT((init.P0.block<3, 3>(BG_ID, BG_ID) - P_bb).norm(), 1e-6 * P_bb.norm());
 }
 
 // A start at speed on single-point fixes (sigma 15 m): too coarse for the in-motion levelling, so
