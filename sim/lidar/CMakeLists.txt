@@ -5,9 +5,10 @@ add_library(winta_sim_lidar STATIC
   embree_scene.cpp
   lidar_options.cpp
   scan_pattern.cpp
+  dynamic_scene.cpp
   lidar_simulator.cpp
   lidar_bench.cpp
 )
 winta_target_defaults(winta_sim_lidar)
-target_link_libraries(winta_sim_lidar PUBLIC winta_core Eigen3::Eigen embree mujoco::mujoco
+target_link_libraries(winta_sim_lidar PUBLIC winta_core winta_sim_world Eigen3::Eigen embree mujoco::mujoco
                       PRIVATE OpenMP::OpenMP_CXX)

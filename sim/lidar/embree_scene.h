@@ -79,6 +79,7 @@ class EmbreeScene {
   std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)> occlusion_function() const;
 
   RTCScene handle() const { return scene_.get(); }
+  RTCDevice device() const { return device_.get(); }  // for scenes built per sweep (dynamic_scene.h)
   int num_triangles() const { return num_triangles_; }
   const std::vector<int>& included_geoms() const { return embree_to_mj_geom_; }  // index = Embree geomID
   int skipped_geoms() const { return skipped_geoms_; }  // unsupported types (hfield)

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "core/random.h"
 #include "core/rotation.h"
+#include "sim/lidar/dynamic_scene.h"
 #include "sim/lidar/rotate3.h"
 
 namespace winta::sim {
@@ -174,8 +176,9 @@ SensorPoseW sensor_pose_w(const TruthSample& truth_b, const Mounting& mounting) 
   return pose;
 }
 
-LidarSimulator::LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting)
-    : scene_(scene), options_(options), mounting_(mounting), pattern_(options) {}
+LidarSimulator::LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting,
+                               std::vector<DynamicObject> moving_objects)
+    : scene_(scene), options_(options), mounting_(mounting), pattern_(options), moving_objects_(std::move(moving_objects)) {}
 
 void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
                        float tfar, int num_threads, float* t_hit, float* cos_incidence) {
@@ -267,6 +270,11 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
   const std::size_t block = pipeline_block_rays(stride);
   std::vector<ScanRay> rays;
   std::vector<float> origin_w(3 * block), dir_w(3 * block), t_hit(block), cos_inc(block);
+  // moving objects: their bounds over this sweep, and each ray's firing time on the truth's clock
+  std::unique_ptr<DynamicSweepScene> moving;
+  if (!moving_objects_.empty())
+    moving = std::make_unique<DynamicSweepScene>(scene_.device(), moving_objects_, t_start_s, out.t_end_s);
+  std::vector<double> t_fire(moving ? block : 0);
   out.points.reserve(n);
   for (std::size_t b0 = 0; b0 < n; b0 += block) {
     // 0) the block's rays from the scan pattern
@@ -279,6 +287,11 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
     // 2) cast in coherent packets
     cast_rays_packets(scene_, origin_w.data(), dir_w.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
                       cos_inc.data());
+    if (moving) {  // 2b) the moving objects at each ray's own time, where nearer than the static hit
+      for (std::size_t i = 0; i < m; ++i) t_fire[i] = t_start_s + rb[i].t_offset_s;
+      moving->cast(origin_w.data(), dir_w.data(), t_fire.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
+                   cos_inc.data());
+    }
     // 3) measurement model, sequential in ray order (two draws per ray, hit or not)
     for (std::size_t i = 0; i < m; ++i) {
       const double u_drop = noise_rng.uniform();

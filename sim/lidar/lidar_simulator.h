@@ -13,6 +13,10 @@
 //  - miss (nothing within max range) -> no point; true range < min range -> no point;
 //  - incidence angle > grazing cutoff -> no point; random dropout with the given probability;
 //  - range noise N(0, sigma); intensity = |cos(incidence)| (Lambertian-like, 0..1).
+//
+// Moving objects (optional, sim/world/dynamic_objects.h) are cast after the static scene, each
+// placed at the ray's own firing time (dynamic_scene.h); the measurement model and its draws are
+// the same for their returns. Without objects no second cast is made.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -25,6 +29,7 @@
 #include "sim/lidar/embree_scene.h"
 #include "sim/lidar/lidar_options.h"
 #include "sim/lidar/scan_pattern.h"
+#include "sim/world/dynamic_objects.h"
 
 namespace winta::sim {
 
@@ -40,8 +45,10 @@ SensorPoseW sensor_pose_w(const TruthSample& truth_b, const Mounting& mounting);
 class LidarSimulator {
  public:
   // Keeps a reference to `scene` (must outlive the simulator). Throws std::invalid_argument
-  // when options.validate() is not empty.
-  LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting);
+  // when options.validate() is not empty. `moving_objects` move through the scene on the
+  // truth's clock (none by default).
+  LidarSimulator(const EmbreeScene& scene, const LidarOptions& options, const Mounting& mounting,
+                 std::vector<DynamicObject> moving_objects = {});
 
   // The sweep starting at t_start_s. Thread-safe (const; scratch memory is per call).
   LidarScan scan(const TruthTrajectory& truth, double t_start_s, std::uint64_t run_seed,
@@ -49,12 +56,14 @@ class LidarSimulator {
 
   const ScanPattern& pattern() const { return pattern_; }
   const LidarOptions& options() const { return options_; }
+  const std::vector<DynamicObject>& moving_objects() const { return moving_objects_; }
 
  private:
   const EmbreeScene& scene_;
   LidarOptions options_;
   Mounting mounting_;
   ScanPattern pattern_;
+  std::vector<DynamicObject> moving_objects_;
 };
 
 // Casts rays (origins/directions in w, SoA float) with rtcIntersect16 packets: packet p holds

@@ -12,6 +12,8 @@ add_library(winta_sim_world STATIC
   controller.cpp
   sim_model.cpp
   drive.cpp
+  dynamic_objects.cpp
+  dynamic_crowd.cpp
 )
 winta_target_defaults(winta_sim_world)
 target_link_libraries(winta_sim_world PUBLIC winta_core Eigen3::Eigen mujoco::mujoco)

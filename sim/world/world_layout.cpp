@@ -244,6 +244,7 @@ WorldLayout build_layout(const WorldOptions& options) {
   }
   WorldLayout out;
   out.type = options.type;
+  out.setback_m = options.setback_m;
   Rng rng(options.seed, RandomStream::World);
   if (options.type == "city") {
     build_grid(options, rng, false, out);

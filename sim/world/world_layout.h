@@ -29,6 +29,7 @@ struct WorldLayout {
   double min_x_m = 0.0, max_x_m = 0.0; // drivable bounds (routes must stay inside) [m]
   double min_y_m = 0.0, max_y_m = 0.0;
   double ground_half_size_m = 0.0;     // half side of the square ground plane [m]
+  double setback_m = 0.0;              // kerb-to-facade margin (the pavement) [m]
   bool has_grid = false;
   StreetGrid grid;
   bool has_road = false;

@@ -49,6 +49,10 @@ std::vector<std::string> WorldOptions::validate() const {
            at + ".size_* must be > 0");
     }
   }
+  for (std::size_t i = 0; i < dynamic_objects.size(); ++i) {
+    for (auto& e : dynamic_objects[i].validate("world.dynamic_objects[" + std::to_string(i) + "]")) errors.push_back(e);
+  }
+  for (auto& e : dynamic_objects_random.validate()) errors.push_back(e);
   return errors;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/dynamic_objects.h"
+
 namespace winta::sim {
 
 // One explicit static geometry item of the world.
@@ -64,6 +66,12 @@ struct WorldOptions {
   double field_half_size_m = 150.0;
 
   std::vector<GeometryItem> extra;  // explicit static geometry added to the procedural layout
+
+  // Moving objects seen by the LiDAR only (not in the physics; sim/world/dynamic_objects.h):
+  // the explicit ones and a crowd generated per run. Both empty by default. They are not part of
+  // the compiled world (SimModel ignores them).
+  std::vector<DynamicObjectOptions> dynamic_objects;
+  DynamicCrowdOptions dynamic_objects_random;
 
   // Names every invalid field ("world.block_size_m must be > 0"); empty when valid.
   std::vector<std::string> validate() const;

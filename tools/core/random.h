@@ -23,6 +23,7 @@ enum class RandomStream : std::uint64_t {
   Estimator = 9,
   ImuClock = 10,      // IMU stamp jitter (sim/timing)
   GnssFalseFix = 11,  // RTK wrong-ambiguity fixes (sim/gnss/false_fix.h)
+  DynamicObjects = 13,  // generated crowd of moving objects (sim/world/dynamic_crowd.h)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mixer.
