@@ -29,6 +29,17 @@ struct Clock {
 
 double seconds_since(double t0) { return std::max(1e-9, Clock::now() - t0); }
 
+// Best CPU time of `repeats` full scans of a parked sensor (same sweep, new noise each time).
+double best_scan_seconds(const LidarSimulator& sim, const TruthTrajectory& truth, int repeats, LidarScan& last) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    last = sim.scan(truth, 0.0, 1, static_cast<std::uint64_t>(r));
+    best = std::min(best, seconds_since(t0));
+  }
+  return best;
+}
+
 }  // namespace
 
 LidarBenchResult bench_embree_vs_mjray(const mjModel* m, const mjData* d, const EmbreeScene& scene,
@@ -96,14 +107,20 @@ LidarBenchResult bench_embree_vs_mjray(const mjModel* m, const mjData* d, const 
     }
     LidarOptions lo = options.lidar;
     lo.num_threads = 1;
-    const LidarSimulator sim(scene, lo, Mounting{});
-    best = std::numeric_limits<double>::infinity();
-    for (int r = 0; r < repeats; ++r) {
-      const auto t0 = Clock::now();
-      const LidarScan scan = sim.scan(truth, 0.0, 1, static_cast<std::uint64_t>(r));
-      best = std::min(best, seconds_since(t0));
+    LidarScan without, with;
+    const double t_static = best_scan_seconds(LidarSimulator(scene, lo, Mounting{}), truth, repeats, without);
+    res.full_scan_mrays_s = n / t_static * 1e-6;
+    if (options.moving_objects > 0) {
+      const LidarSimulator moving(scene, lo, Mounting{}, bench_moving_objects(options.p_w_sensor_m, options.moving_objects));
+      const double t_moving = best_scan_seconds(moving, truth, repeats, with);
+      res.full_scan_moving_mrays_s = n / t_moving * 1e-6;
+      res.moving_cost_ratio = t_moving / t_static;
+      // same rays and draws: a return that moved came from an object
+      std::size_t moved = 0;
+      const std::size_t common = std::min(with.points.size(), without.points.size());
+      for (std::size_t i = 0; i < common; ++i) moved += with.points[i].range_m != without.points[i].range_m;
+      res.moving_points_fraction = with.points.empty() ? 0.0 : static_cast<double>(moved) / with.points.size();
     }
-    res.full_scan_mrays_s = n / best * 1e-6;
   }
 
   // mj_ray on the same rays (double precision, bodyexclude as given)
@@ -143,6 +160,31 @@ LidarBenchResult bench_embree_vs_mjray(const mjModel* m, const mjData* d, const 
     }
   }
   return res;
+}
+
+std::vector<DynamicObject> bench_moving_objects(const Eigen::Vector3d& p_w_sensor, int count) {
+  std::vector<DynamicObjectOptions> objects;
+  for (int i = 0; i < count; ++i) {
+    const double frac = std::fmod(0.618034 * i, 1.0);
+    const double bearing = 2.0 * kPi * i / count + 0.3;
+    const double dist = 8.0 + 30.0 * frac;
+    const Eigen::Vector2d centre = p_w_sensor.head<2>() + dist * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    const Eigen::Vector2d across(-std::sin(bearing), std::cos(bearing));
+    DynamicObjectOptions o;
+    o.waypoints = {centre - 15.0 * across, centre + 15.0 * across};
+    o.start_offset_m = 15.0;  // at the centre at t = 0
+    if (i % 3 == 2) {
+      o.kind = "cylinder";
+      o.size_m = {0.5, 0.5, 1.75};
+      o.speed_mps = 1.4;
+      o.label = "pedestrian";
+    } else {
+      o.speed_mps = 4.0 + 6.0 * frac;
+      o.label = "car";
+    }
+    objects.push_back(o);
+  }
+  return make_dynamic_objects(objects);
 }
 
 }  // namespace winta::sim

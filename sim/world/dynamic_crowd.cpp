@@ -61,15 +61,17 @@ void place_on_street(const Street& st, bool pedestrian, double u_side, DynamicOb
   }
 }
 
-// Open worlds: a straight path through the drivable square, 30..80 % of its size, any direction.
-void place_in_open(const WorldLayout& layout, double u_centre_x, double u_centre_y, double u_dir, DynamicObjectOptions& obj) {
+// Open worlds: a straight path inside the drivable square, 30..80 % of its side, any direction.
+void place_in_open(const WorldLayout& layout, const double* u, DynamicObjectOptions& obj) {
   const double half = 0.5 * std::min(layout.max_x_m - layout.min_x_m, layout.max_y_m - layout.min_y_m);
-  const double length = (0.3 + 0.5 * u_centre_x) * 2.0 * half;
-  const double heading = 2.0 * 3.14159265358979323846 * u_dir;
-  const Eigen::Vector2d centre(0.5 * (layout.min_x_m + layout.max_x_m),
-                               layout.min_y_m + half * 0.2 + u_centre_y * (layout.max_y_m - layout.min_y_m - 0.4 * half));
+  const double half_length = (0.15 + 0.25 * u[0]) * 2.0 * half;
+  const double heading = 2.0 * 3.14159265358979323846 * u[1];
   const Eigen::Vector2d d(std::cos(heading), std::sin(heading));
-  obj.waypoints = {centre - 0.5 * length * d, centre + 0.5 * length * d};
+  // the centre where both ends stay inside
+  const Eigen::Vector2d room = (Eigen::Vector2d::Constant(half) - half_length * d.cwiseAbs()).cwiseMax(0.0);
+  const Eigen::Vector2d mid(0.5 * (layout.min_x_m + layout.max_x_m), 0.5 * (layout.min_y_m + layout.max_y_m));
+  const Eigen::Vector2d centre = mid + Eigen::Vector2d((2.0 * u[2] - 1.0) * room.x(), (2.0 * u[3] - 1.0) * room.y());
+  obj.waypoints = {centre - half_length * d, centre + half_length * d};
   obj.mode = "ping_pong";
 }
 
@@ -82,8 +84,8 @@ std::vector<DynamicObjectOptions> generate_crowd(const WorldLayout& layout, cons
   const std::vector<Street> streets = streets_of(layout);
   Rng rng(run_seed, RandomStream::DynamicObjects);
   for (int i = 0; i < o.count; ++i) {
-    // six draws per object whatever it becomes, so object i is the same for every count > i
-    double u[6];
+    // seven draws per object whatever it becomes, so object i is the same for every count > i
+    double u[7];
     for (double& x : u) x = rng.uniform();
     DynamicObjectOptions obj = kind_of(u[0], o);
     const bool pedestrian = obj.kind == "cylinder";
@@ -91,7 +93,8 @@ std::vector<DynamicObjectOptions> generate_crowd(const WorldLayout& layout, cons
       const auto k = std::min(streets.size() - 1, static_cast<std::size_t>(u[1] * static_cast<double>(streets.size())));
       place_on_street(streets[k], pedestrian, u[2], obj);
     } else {
-      place_in_open(layout, u[1], u[2], u[3], obj);
+      const double open_u[4] = {u[1], u[2], u[3], u[6]};
+      place_in_open(layout, open_u, obj);
     }
     obj.speed_mps = pedestrian ? o.pedestrian_speed_min_mps + (o.pedestrian_speed_max_mps - o.pedestrian_speed_min_mps) * u[4]
                                : o.vehicle_speed_min_mps + (o.vehicle_speed_max_mps - o.vehicle_speed_min_mps) * u[4];

@@ -98,18 +98,24 @@ double DynamicObject::next_vertex_after(double u) const {
   const double inf = std::numeric_limits<double>::infinity();
   if (!(length_ > 0.0) || options_.speed_mps == 0.0) return inf;
   const double period = loop_ ? length_ : 2.0 * length_;
-  const double base = period * std::floor(u / period);
-  const double w = u - base;
-  if (w < length_) {  // forward (always in a loop): the first corner beyond w
-    for (double c : cum_m_)
-      if (c > w) return base + c;
-    return base + length_;
-  }
-  // ping-pong, backward: s = 2L - w falls; the first corner below s
-  const double s = period - w;
-  for (std::size_t k = cum_m_.size(); k-- > 0;)
-    if (cum_m_[k] < s) return base + period - cum_m_[k];
-  return base + period;
+  // corners closer than the rounding of u - base are the one we stand on, not the next
+  const double eps = 1e-9 * std::max(1.0, period + std::abs(u));
+  const auto next = [&](double x) {
+    const double base = period * std::floor(x / period);
+    const double w = x - base;
+    if (w < length_ - eps) {  // forward (always in a loop): the first corner beyond w
+      for (double c : cum_m_)
+        if (c > w + eps) return base + c;
+      return base + length_;
+    }
+    // ping-pong, backward (from the turn at w = L on): s = 2L - w falls; the first corner below s
+    const double s = period - w;
+    for (std::size_t k = cum_m_.size(); k-- > 0;)
+      if (cum_m_[k] < s - eps) return base + period - cum_m_[k];
+    return base + period;
+  };
+  const double r = next(u);
+  return r > u + eps ? r : next(u + 2.0 * eps);  // u just short of a cycle's start
 }
 
 DynamicObjectPose DynamicObject::pose_at(double t_s) const {

@@ -50,6 +50,7 @@ json bench_lidar(const Scenario& s) {
   opt.p_w_sensor_m = Eigen::Vector3d(d->xpos[3 * world->model->vehicle_root_body()],
                                      d->xpos[3 * world->model->vehicle_root_body() + 1], 1.8);
   opt.mj_body_exclude = world->model->vehicle_root_body();
+  opt.moving_objects = 20;  // issue 18: 20 moving objects may cost at most 25 % more
   const sim::LidarBenchResult b = sim::bench_embree_vs_mjray(m, d, *world->scene, opt);
   mj_deleteData(d);
   return {{"scenario", s.name},
@@ -61,7 +62,11 @@ json bench_lidar(const Scenario& s) {
           {"ratio_embree16_over_mjray", b.ratio_embree16_over_mjray},
           {"max_abs_distance_diff_m", b.max_abs_distance_diff_m},
           {"hit_miss_disagreements", b.n_hit_miss_disagreements},
-          {"targets", {{"ratio_min", 30.0}, {"embree16_mrays_s_min", 40.0}}}};
+          {"moving_objects", {{"count", opt.moving_objects},
+                              {"full_scan_mrays_s", b.full_scan_moving_mrays_s},
+                              {"cost_ratio_to_none", b.moving_cost_ratio},
+                              {"points_on_objects_fraction", b.moving_points_fraction}}},
+          {"targets", {{"ratio_min", 30.0}, {"embree16_mrays_s_min", 40.0}, {"moving_cost_ratio_max", 1.25}}}};
 }
 
 json drift_json(const eval::OdometryDrift& d) {

@@ -68,6 +68,10 @@ void write_run_outputs(const std::string& dir, const Scenario& scenario, const R
   for (const auto& [a, b] : run.reference.gnss_outages_s) outages.push_back({number_or_null(a), number_or_null(b)});
   header["run"]["gnss_outages_s"] = outages;
   write_outputs(dir, {sim.streams, run.reference, run.methods, header, "scenario.resolved.json", scenario_to_json(scenario)});
+  if (!sim.dynamic_objects.empty() && !sim.drive.truth.empty())  // the moving objects' truth, at the LiDAR's sweep rate
+    io::write_file_atomic(dir + "/dynamic_objects.csv",
+                          sim::dynamic_objects_csv(sim.dynamic_objects, sim.drive.truth.t_begin(), sim.drive.truth.t_end(),
+                                                   scenario.lidar.scan_rate_hz));
 }
 
 void print_run_table(std::ostream& os, const RunResult& run) {

@@ -45,6 +45,63 @@ void bind_geometry(Binder& b, sim::GeometryItem& g) {
   b.field("label", g.label, {}, "free text");
 }
 
+// [[x_east, y_north], ...] as a raw array (route and moving-object paths).
+void bind_waypoints(Binder& b, const char* key, std::vector<Eigen::Vector2d>& points, const char* doc) {
+  nlohmann::json wps = nlohmann::json::array();
+  for (const auto& w : points) wps.push_back({w.x(), w.y()});
+  b.raw(key, wps, doc);
+  if (!b.reading()) return;
+  if (!wps.is_array()) b.fail(key, "an array of [x_east, y_north] pairs", wps.dump().substr(0, 40));
+  points.clear();
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    const auto& w = wps[i];
+    if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() ||
+        std::fabs(w[0].get<double>()) > 1e6 || std::fabs(w[1].get<double>()) > 1e6)
+      b.fail(std::string(key) + "/" + std::to_string(i), "a pair [x_east, y_north] of numbers within 1e6 m", w.dump());
+    points.emplace_back(w[0].get<double>(), w[1].get<double>());
+  }
+}
+
+void bind_dynamic_object(Binder& b, sim::DynamicObjectOptions& o) {
+  b.require("waypoints");
+  b.field("kind", o.kind, {"box", "cylinder"}, "box (car, truck) or vertical cylinder (pedestrian)");
+  b.field("size_m", o.size_m, "box: length along travel, width, height; cylinder: diameter, unused, height [m]");
+  bind_waypoints(b, "waypoints", o.waypoints, "path corners [[x_east, y_north], ...] [m]; one point = parked there");
+  if (b.reading() && o.waypoints.empty()) b.fail("waypoints", "at least one [x_east, y_north] point", "[]");
+  b.field("speed_mps", o.speed_mps, between(0.0, 60.0), "constant speed along the path, 0 = parked at start_offset_m [m/s]");
+  b.field("start_offset_m", o.start_offset_m, kNonNeg, "arc length along the path at t = 0 [m]");
+  b.field("mode", o.mode, {"ping_pong", "loop"}, "ping_pong: there and back along the path; loop: round the closed polygon");
+  b.field("yaw_deg", o.yaw_deg, between(-360.0, 360.0), "body yaw relative to the travel direction (parked: CCW from east) [deg]");
+  b.field("z_m", o.z_m, between(-1000.0, 1000.0), "height of the object's bottom [m]");
+  b.field("label", o.label, {}, "free text (car, truck, pedestrian)");
+  if (!b.reading()) return;
+  // the refusals that name one key; the rest of DynamicObjectOptions::validate() runs on the world
+  const Eigen::Vector3d& sz = o.size_m;
+  if (!(sz.x() > 0.0 && sz.z() > 0.0 && (o.kind != "box" || sz.y() > 0.0) && sz.maxCoeff() <= 100.0))
+    b.fail("size_m", "sizes in (0, 100] m (box: length, width, height; cylinder: diameter, unused, height)",
+           "[" + std::to_string(sz.x()) + ", " + std::to_string(sz.y()) + ", " + std::to_string(sz.z()) + "]");
+  bool has_length = false;
+  for (const auto& w : o.waypoints) has_length |= w != o.waypoints.front();
+  if (o.speed_mps > 0.0 && !has_length)
+    b.fail("speed_mps", "0 for a path without two distinct waypoints (a parked object)", std::to_string(o.speed_mps));
+}
+
+void bind_dynamic_crowd(Binder& b, sim::DynamicCrowdOptions& o) {
+  b.field("count", o.count, between(0, 1000), "moving objects generated per run on the streets (own random stream), 0 = none");
+  b.field("pedestrian_fraction", o.pedestrian_fraction, kUnit, "probability that one is a pedestrian [-]");
+  b.field("truck_fraction", o.truck_fraction, kUnit, "probability that a vehicle is a truck [-]");
+  b.field("vehicle_speed_min_mps", o.vehicle_speed_min_mps, between(0.0, 60.0), "vehicle speed drawn in [min, max] [m/s]");
+  b.field("vehicle_speed_max_mps", o.vehicle_speed_max_mps, between(0.0, 60.0), "vehicle speed drawn in [min, max] [m/s]");
+  b.field("pedestrian_speed_min_mps", o.pedestrian_speed_min_mps, between(0.0, 10.0), "pedestrian speed drawn in [min, max] [m/s]");
+  b.field("pedestrian_speed_max_mps", o.pedestrian_speed_max_mps, between(0.0, 10.0), "pedestrian speed drawn in [min, max] [m/s]");
+  if (b.reading() && o.vehicle_speed_max_mps < o.vehicle_speed_min_mps)
+    b.fail("vehicle_speed_max_mps", ">= vehicle_speed_min_mps (" + std::to_string(o.vehicle_speed_min_mps) + ")",
+           std::to_string(o.vehicle_speed_max_mps));
+  if (b.reading() && o.pedestrian_speed_max_mps < o.pedestrian_speed_min_mps)
+    b.fail("pedestrian_speed_max_mps", ">= pedestrian_speed_min_mps (" + std::to_string(o.pedestrian_speed_min_mps) + ")",
+           std::to_string(o.pedestrian_speed_max_mps));
+}
+
 void bind_world(Binder& b, sim::WorldOptions& o) {
   b.field("type", o.type, {"city", "street_canyon", "campus", "tunnel", "hill", "open_field", "empty"}, "procedural layout");
   b.field("seed", o.seed, "layout seed");
@@ -69,6 +126,10 @@ void bind_world(Binder& b, sim::WorldOptions& o) {
   b.field("hill_top_length_m", o.hill_top_length_m, between(0.0, 1000.0), "hill: flat top length [m]");
   b.field("field_half_size_m", o.field_half_size_m, between(20.0, 5000.0), "open field half size [m]");
   b.array("geometry", o.extra, bind_geometry, 0, "explicit static geometry added to the layout");
+  b.array("dynamic_objects", o.dynamic_objects, bind_dynamic_object, 0,
+          "moving objects seen by the LiDAR at each ray's own time; not in the physics (no collisions)");
+  b.object("dynamic_objects_random", o.dynamic_objects_random, bind_dynamic_crowd,
+           "moving objects generated per run along the streets (cars, trucks in lanes, pedestrians on pavements)");
 }
 
 void bind_vehicle(Binder& b, sim::VehicleOptions& o) {
@@ -88,20 +149,7 @@ void bind_vehicle(Binder& b, sim::VehicleOptions& o) {
 
 void bind_route(Binder& b, sim::RouteOptions& o) {
   b.field("type", o.type, {"waypoints", "block_loop", "figure_eight", "street", "campus_drive", "static"}, "route kind");
-  nlohmann::json wps = nlohmann::json::array();
-  for (const auto& w : o.waypoints) wps.push_back({w.x(), w.y()});
-  b.raw("waypoints", wps, "waypoints [[x_east, y_north], ...] [m] (type waypoints)");
-  if (b.reading()) {
-    if (!wps.is_array()) b.fail("waypoints", "an array of [x_east, y_north] pairs", wps.dump().substr(0, 40));
-    o.waypoints.clear();
-    for (std::size_t i = 0; i < wps.size(); ++i) {
-      const auto& w = wps[i];
-      if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() ||
-          std::fabs(w[0].get<double>()) > 1e6 || std::fabs(w[1].get<double>()) > 1e6)
-        b.fail("waypoints/" + std::to_string(i), "a pair [x_east, y_north] of numbers within 1e6 m", w.dump());
-      o.waypoints.emplace_back(w[0].get<double>(), w[1].get<double>());
-    }
-  }
+  bind_waypoints(b, "waypoints", o.waypoints, "waypoints [[x_east, y_north], ...] [m] (type waypoints)");
   b.field("closed", o.closed, "join the last waypoint back to the first");
   b.field("laps", o.laps, between(1, 1000), "laps of a closed route");
   b.field("start_offset_m", o.start_offset_m, kNonNeg, "start this far along the route [m]");

@@ -12,6 +12,7 @@
 #include "sim/lidar/lidar_simulator.h"
 #include "sim/timing/sensor_stamps.h"
 #include "sim/world/calibration_error.h"
+#include "sim/world/dynamic_crowd.h"
 
 namespace winta::app {
 namespace {
@@ -24,7 +25,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // the LIO gets the nominal mounting and the sweep stamped on the LiDAR clock (timing.lidar_offset_s),
 // and only sweeps whose stamps lie inside the IMU log.
 void run_lidar_and_lio(const Scenario& s, const WorldAssets& world, SimulatedRun& r, const SimulationOptions& opt) {
-  const sim::LidarSimulator lidar(*world.scene, s.lidar, r.drive.mounting);
+  const sim::LidarSimulator lidar(*world.scene, s.lidar, r.drive.mounting, r.dynamic_objects);
   est::LidarInertialOdometry lio(s.estimator.lio, r.streams.mounting);
   const double period = 1.0 / s.lidar.scan_rate_hz;
   const double offset = s.timing.lidar_offset_s;
@@ -81,6 +82,8 @@ SimulatedRun simulate_streams(const Scenario& s, const WorldAssets& world, std::
                                            s.timing.imu_jitter_s, run_seed);
     r.times.imu_s = seconds_since(t0);
     r.streams.mounting = sim::nominal_mounting(s.vehicle, s.calibration_error);
+    r.dynamic_objects = sim::dynamic_objects_for_run(s.world.dynamic_objects, s.world.dynamic_objects_random,
+                                                     world.model->layout(), run_seed);
 
     t0 = Clock::now();
     const auto gnss = sim::generate_gnss(r.drive.truth, r.drive.mounting, frame, s.gnss,

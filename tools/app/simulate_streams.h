@@ -13,6 +13,7 @@
 #include "core/lidar_scan.h"
 #include "estimator/lio/lio_timings.h"
 #include "sim/world/drive.h"
+#include "sim/world/dynamic_objects.h"
 
 namespace winta::app {
 
@@ -25,6 +26,7 @@ struct StageTimes {
 struct SimulatedRun {
   std::uint64_t seed = 0;
   sim::DriveResult drive;  // truth and route; the streams use drive.mounting, the estimator streams.mounting
+  std::vector<sim::DynamicObject> dynamic_objects;  // the run's moving objects (explicit + generated), seen by the LiDAR
   // The streams carry the stamps of scenario.timing; streams.mounting is the true mounting
   // perturbed by scenario.calibration_error.
   SensorStreams streams;

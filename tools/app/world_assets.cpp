@@ -11,7 +11,11 @@ std::shared_ptr<const WorldAssets> build_world_assets(const Scenario& s) {
 
 std::shared_ptr<const WorldAssets> WorldCache::get(const Scenario& s) {
   const nlohmann::json full = scenario_to_json(s);
-  const std::string key = full["world"].dump() + full["vehicle"].dump() + full["physics"].dump();
+  // the moving objects are per run, not part of the compiled world: drawing them never rebuilds it
+  nlohmann::json world = full["world"];
+  world.erase("dynamic_objects");
+  world.erase("dynamic_objects_random");
+  const std::string key = world.dump() + full["vehicle"].dump() + full["physics"].dump();
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = assets_.find(key);
   if (it != assets_.end()) return it->second;

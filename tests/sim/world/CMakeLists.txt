@@ -11,3 +11,4 @@ if(WINTA_BUILD_BENCHMARKS AND TARGET benchmark::benchmark)
 endif()
 winta_add_gtest(NAME sim_world_calibration_error_test LABEL unit SOURCES calibration_error_test.cpp
   LIBS winta_sim_world winta_sim_gnss)
+winta_add_gtest(NAME sim_world_dynamic_objects_test LABEL unit SOURCES dynamic_objects_test.cpp LIBS winta_sim_world)

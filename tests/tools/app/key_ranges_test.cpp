@@ -84,6 +84,10 @@ const std::set<std::string> kCrossField = {
     "/timing/imu_jitter_s",                                          // <= 0.1 of the IMU sample period
     "/estimator/lio/init_static_duration_s",                         // >= init_min_duration_s, 2 init_trend_window_s
     "/estimator/lio/max_range_m",                                    // > min_range_m
+    "/world/dynamic_objects_random/vehicle_speed_min_mps",           // min <= max
+    "/world/dynamic_objects_random/vehicle_speed_max_mps",
+    "/world/dynamic_objects_random/pedestrian_speed_min_mps",        // min <= max
+    "/world/dynamic_objects_random/pedestrian_speed_max_mps",
 };
 
 TEST(KeyRanges, EveryDocumentedNumericRangeIsWhatValidateEnforces) {

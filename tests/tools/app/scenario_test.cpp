@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "app/monte_carlo.h"
 #include "app/scenario_error.h"
@@ -167,6 +168,49 @@ TEST(Scenario, RealismKeysAreDrawnPerRun) {
   // a range whose end is out of bounds is refused up front
   expect_refused(R"({"name":"x","duration_s":30,"monte_carlo":{"vary":{"timing.gnss_latency_s":{"uniform":[0,9]}}}})",
                  "/monte_carlo/vary/timing.gnss_latency_s");
+}
+
+// Moving objects (issue 18 part 5): none by default, each bad element refused at its key, the
+// generated crowd's size drawn per run, and the compiled world not keyed on them.
+TEST(Scenario, DynamicObjectsAreOffByDefaultAndRefusedWithTheirKey) {
+  const Scenario s = parse_scenario(doc_of(R"({"name":"m","duration_s":30})"), false);
+  EXPECT_TRUE(s.world.dynamic_objects.empty());
+  EXPECT_EQ(s.world.dynamic_objects_random.count, 0);
+  const Scenario car = parse_scenario(doc_of(R"({"name":"m","duration_s":30,"world":{"dynamic_objects":[
+      {"kind":"box","size_m":[10,2.5,3.5],"waypoints":[[0,3],[50,3]],"speed_mps":8,"mode":"loop","label":"truck"}]}})"), false);
+  ASSERT_EQ(car.world.dynamic_objects.size(), 1u);
+  EXPECT_EQ(car.world.dynamic_objects[0].waypoints.size(), 2u);
+  EXPECT_EQ(car.world.dynamic_objects[0].mode, "loop");
+  const std::string head = R"({"name":"x","duration_s":30,"world":{"dynamic_objects":[)";
+  expect_refused(head + R"({"speed_mps":1}]}})", "/world/dynamic_objects/0/waypoints");  // required
+  expect_refused(head + R"({"waypoints":[]}]}})", "/world/dynamic_objects/0/waypoints");
+  expect_refused(head + R"({"waypoints":[[0,0],[1]]}]}})", "/world/dynamic_objects/0/waypoints/1");
+  expect_refused(head + R"({"waypoints":[[0,0]],"kind":"sphere"}]}})", "/world/dynamic_objects/0/kind");
+  expect_refused(head + R"({"waypoints":[[0,0]],"mode":"bounce"}]}})", "/world/dynamic_objects/0/mode");
+  expect_refused(head + R"({"waypoints":[[0,0]],"size_m":[4,0,1]}]}})", "/world/dynamic_objects/0/size_m");
+  expect_refused(head + R"({"waypoints":[[0,0],[0,0]],"speed_mps":2}]}})", "/world/dynamic_objects/0/speed_mps");
+  expect_refused(head + R"({"waypoints":[[0,0],[5,0]],"speed_mps":-2}]}})", "/world/dynamic_objects/0/speed_mps");
+  expect_refused(head + R"({"waypoints":[[0,0]],"colour":"red"}]}})", "/world/dynamic_objects/0/colour");
+  expect_refused(R"({"name":"x","duration_s":30,"world":{"dynamic_objects_random":{"count":-1}}})",
+                 "/world/dynamic_objects_random/count");
+  expect_refused(R"({"name":"x","duration_s":30,"world":{"dynamic_objects_random":{"vehicle_speed_min_mps":12}}})",
+                 "/world/dynamic_objects_random/vehicle_speed_max_mps");
+}
+
+TEST(Scenario, DynamicCrowdIsDrawnPerRun) {
+  const ScenarioDocument d = doc_of(R"({"name":"x","duration_s":30,
+      "monte_carlo":{"vary":{"world.dynamic_objects_random.count":{"integer":[0,20]}}}})");
+  const Scenario base = parse_scenario(d, false);
+  std::set<int> counts;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const Scenario s = scenario_for_run(d, base, seed);
+    EXPECT_GE(s.world.dynamic_objects_random.count, 0);
+    EXPECT_LE(s.world.dynamic_objects_random.count, 20);
+    counts.insert(s.world.dynamic_objects_random.count);
+  }
+  EXPECT_GT(counts.size(), 5u);
+  expect_refused(R"({"name":"x","duration_s":30,"monte_carlo":{"vary":{"world.dynamic_objects_random.count":{"integer":[0,2000]}}}})",
+                 "/monte_carlo/vary/world.dynamic_objects_random.count");
 }
 
 TEST(Scenario, EveryBundledScenarioIsValid) {
