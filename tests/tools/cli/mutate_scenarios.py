@@ -164,6 +164,30 @@ def build_mutations(base, base_preset):
     add("extends_parent_malformed", d, ["mut_broken_parent.json", "line"],
         {"presets/mut_broken_parent.json": '{"name": "broken",'})
 
+    # --- moving objects (issue 18 part 5): each bad element at its own pointer ---
+    car = {"kind": "box", "waypoints": [[0, 3], [40, 3]], "speed_mps": 5.0}
+    def obj(**kw):
+        o = dict(car); o.update(kw)
+        return [o]
+    DO = ["world", "dynamic_objects"]
+    d = copy.deepcopy(base); set_path(d, DO, [{"speed_mps": 1.0}])
+    add("dyn_missing_waypoints", d, ["/world/dynamic_objects/0/waypoints"])
+    mod(DO, obj(kind="sphere"), "/world/dynamic_objects/0/kind", name="dyn_unknown_kind")
+    mod(DO, obj(mode="bounce"), "/world/dynamic_objects/0/mode", name="dyn_unknown_mode")
+    mod(DO, obj(speed_mps=-2.0), "/world/dynamic_objects/0/speed_mps", name="dyn_negative_speed")
+    mod(DO, obj(size_m=[4.5, 0.0, 1.5]), "/world/dynamic_objects/0/size_m", name="dyn_zero_width")
+    mod(DO, obj(waypoints=[[5, 5]]), "/world/dynamic_objects/0/speed_mps", name="dyn_moving_without_path")
+    mod(DO, obj(waypoints=[[0, 0], [1]]), "/world/dynamic_objects/0/waypoints/1", name="dyn_short_waypoint")
+    mod(DO, obj(colour="red"), "/world/dynamic_objects/0/colour", name="dyn_unknown_field")
+    mod(DO, {"kind": "box"}, "/world/dynamic_objects", name="dyn_not_array")
+    DR = ["world", "dynamic_objects_random"]
+    mod(DR + ["count"], -1, "/world/dynamic_objects_random/count", name="dyn_random_negative_count")
+    mod(DR + ["count"], 2.5, "/world/dynamic_objects_random/count", name="dyn_random_fraction_count")
+    mod(DR + ["pedestrian_fraction"], 1.5, "/world/dynamic_objects_random/pedestrian_fraction",
+        name="dyn_random_fraction_above_1")
+    mod(DR, {"vehicle_speed_min_mps": 12.0}, "/world/dynamic_objects_random/vehicle_speed_max_mps",
+        name="dyn_random_speed_min_above_max")
+
     # --- bad monte_carlo.vary entries ---
     V = ["monte_carlo", "vary"]
     mod(V + ["route.nosuch_key"], {"uniform": [0, 1]}, "/monte_carlo/vary", name="vary_unknown_key")
@@ -241,6 +265,8 @@ def main():
             ("set_window_size", "estimator.winta.window_size=2", ["--set", "/estimator/winta/window_size"]),
             ("set_bad_preset", "imu.preset=nosuch", ["--set", "/imu/preset"]),
             ("set_no_equals", "duration_s", ["--set"]),
+            ("set_dyn_random_count", "world.dynamic_objects_random.count=-3",
+             ["--set", "/world/dynamic_objects_random/count"]),
             # Known issue (reported): the message blames the scenario file for the null gap entries.
             ("set_outage_index", "gnss.outages.5.start_s=3", ["/gnss/outages"]),
         ]
