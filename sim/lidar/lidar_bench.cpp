@@ -4,6 +4,7 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -115,10 +116,14 @@ LidarBenchResult bench_embree_vs_mjray(const mjModel* m, const mjData* d, const 
       const double t_moving = best_scan_seconds(moving, truth, repeats, with);
       res.full_scan_moving_mrays_s = n / t_moving * 1e-6;
       res.moving_cost_ratio = t_moving / t_static;
-      // same rays and draws: a return that moved came from an object
+      // same rays and draws: a return of a ray (time, ring) that differs came from an object
+      std::map<std::pair<float, int>, float> static_range;
+      for (const LidarPoint& p : without.points) static_range[{p.t_offset_s, p.ring}] = p.range_m;
       std::size_t moved = 0;
-      const std::size_t common = std::min(with.points.size(), without.points.size());
-      for (std::size_t i = 0; i < common; ++i) moved += with.points[i].range_m != without.points[i].range_m;
+      for (const LidarPoint& p : with.points) {
+        const auto it = static_range.find({p.t_offset_s, p.ring});
+        moved += it == static_range.end() || it->second != p.range_m;
+      }
       res.moving_points_fraction = with.points.empty() ? 0.0 : static_cast<double>(moved) / with.points.size();
     }
   }
