@@ -98,14 +98,12 @@ bool intersect_cylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doub
   return true;
 }
 
-}  // namespace
-
-bool intersect_dynamic_object(const DynamicObject& object, double t_s, const Eigen::Vector3d& origin_w,
-                              const Eigen::Vector3d& dir_w, double tnear, double tfar, ObjectHit& hit) {
-  const DynamicObjectPose pose = object.pose_at(t_s);
+// The object with its centre at p_w and its x axis at (c, s) = (cos, sin) of its yaw.
+bool intersect_placed(const DynamicObject& object, const Eigen::Vector3d& p_w, double c, double s,
+                      const Eigen::Vector3d& origin_w, const Eigen::Vector3d& dir_w, double tnear, double tfar,
+                      ObjectHit& hit) {
   // the ray in the object frame: x along the object's yaw, z up, origin at its centre
-  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
-  const Eigen::Vector3d rel = origin_w - pose.p_w_m;
+  const Eigen::Vector3d rel = origin_w - p_w;
   const Eigen::Vector3d o(c * rel.x() + s * rel.y(), -s * rel.x() + c * rel.y(), rel.z());
   const Eigen::Vector3d d(c * dir_w.x() + s * dir_w.y(), -s * dir_w.x() + c * dir_w.y(), dir_w.z());
   const Eigen::Vector3d& h = object.half_size_m();
@@ -119,14 +117,38 @@ bool intersect_dynamic_object(const DynamicObject& object, double t_s, const Eig
   return true;
 }
 
+}  // namespace
+
+bool intersect_dynamic_object(const DynamicObject& object, double t_s, const Eigen::Vector3d& origin_w,
+                              const Eigen::Vector3d& dir_w, double tnear, double tfar, ObjectHit& hit) {
+  const DynamicObjectPose pose = object.pose_at(t_s);
+  return intersect_placed(object, pose.p_w_m, std::cos(pose.yaw_rad), std::sin(pose.yaw_rad), origin_w, dir_w, tnear,
+                          tfar, hit);
+}
+
+bool DynamicSweepScene::intersect_at(std::size_t k, double t_s, const Eigen::Vector3d& origin_w,
+                                     const Eigen::Vector3d& dir_w, double tnear, double tfar, ObjectHit& hit) const {
+  const Motion& m = motion_[k];
+  if (!m.linear) return intersect_dynamic_object(objects_[k], t_s, origin_w, dir_w, tnear, tfar, hit);
+  const double dt = t_s - m.t_mid_s;
+  const Eigen::Vector3d p(m.p_mid_w.x() + m.v_w.x() * dt, m.p_mid_w.y() + m.v_w.y() * dt, m.p_mid_w.z());
+  return intersect_placed(objects_[k], p, m.cos_yaw, m.sin_yaw, origin_w, dir_w, tnear, tfar, hit);
+}
+
 DynamicSweepScene::DynamicSweepScene(RTCDevice device, const std::vector<DynamicObject>& objects, double t0_s,
                                      double t1_s)
     : objects_(objects) {
   bounds_.reserve(objects.size());
+  motion_.reserve(objects.size());
+  const double t_mid = 0.5 * (t0_s + t1_s);
   for (const auto& o : objects) {
     Bounds b;
     o.bounds(t0_s, t1_s, b.lo, b.hi);
     bounds_.push_back(b);
+    // on one leg for the whole sweep (nearly always): a translation from the pose mid-sweep
+    const DynamicObjectPose mid = o.pose_at(t_mid);
+    motion_.push_back({o.moves_linearly(t0_s, t1_s), t_mid, mid.p_w_m, mid.v_w_mps, std::cos(mid.yaw_rad),
+                       std::sin(mid.yaw_rad)});
   }
   scene_.reset(rtcNewScene(device));
   if (!scene_) throw std::runtime_error("Embree: rtcNewScene failed (dynamic objects)");
@@ -163,7 +185,6 @@ void DynamicSweepScene::bounds_fn(const RTCBoundsFunctionArguments* args) {
 void DynamicSweepScene::intersect_fn(const RTCIntersectFunctionNArguments* args) {
   const auto* self = static_cast<const DynamicSweepScene*>(args->geometryUserPtr);
   const auto* ctx = reinterpret_cast<const TimedContext*>(args->context);
-  const DynamicObject& object = self->objects_[args->primID];
   const unsigned N = args->N;
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
@@ -172,8 +193,8 @@ void DynamicSweepScene::intersect_fn(const RTCIntersectFunctionNArguments* args)
     const Eigen::Vector3d o(RTCRayN_org_x(ray, N, k), RTCRayN_org_y(ray, N, k), RTCRayN_org_z(ray, N, k));
     const Eigen::Vector3d d(RTCRayN_dir_x(ray, N, k), RTCRayN_dir_y(ray, N, k), RTCRayN_dir_z(ray, N, k));
     ObjectHit h;
-    if (!intersect_dynamic_object(object, ctx->t_s[RTCRayN_id(ray, N, k)], o, d, RTCRayN_tnear(ray, N, k),
-                                  RTCRayN_tfar(ray, N, k), h))
+    if (!self->intersect_at(args->primID, ctx->t_s[RTCRayN_id(ray, N, k)], o, d, RTCRayN_tnear(ray, N, k),
+                            RTCRayN_tfar(ray, N, k), h))
       continue;
     const float t = static_cast<float>(h.t_m);
     if (!(t < RTCRayN_tfar(ray, N, k))) continue;  // rounded to float: keep the static hit on a tie
@@ -192,7 +213,6 @@ void DynamicSweepScene::intersect_fn(const RTCIntersectFunctionNArguments* args)
 void DynamicSweepScene::occluded_fn(const RTCOccludedFunctionNArguments* args) {
   const auto* self = static_cast<const DynamicSweepScene*>(args->geometryUserPtr);
   const auto* ctx = reinterpret_cast<const TimedContext*>(args->context);
-  const DynamicObject& object = self->objects_[args->primID];
   const unsigned N = args->N;
   for (unsigned k = 0; k < N; ++k) {
     if (args->valid[k] != -1) continue;
@@ -200,61 +220,27 @@ void DynamicSweepScene::occluded_fn(const RTCOccludedFunctionNArguments* args) {
     const Eigen::Vector3d o(RTCRayN_org_x(ray, N, k), RTCRayN_org_y(ray, N, k), RTCRayN_org_z(ray, N, k));
     const Eigen::Vector3d d(RTCRayN_dir_x(ray, N, k), RTCRayN_dir_y(ray, N, k), RTCRayN_dir_z(ray, N, k));
     ObjectHit h;
-    if (intersect_dynamic_object(object, ctx->t_s[RTCRayN_id(ray, N, k)], o, d, RTCRayN_tnear(ray, N, k),
-                                 RTCRayN_tfar(ray, N, k), h))
+    if (self->intersect_at(args->primID, ctx->t_s[RTCRayN_id(ray, N, k)], o, d, RTCRayN_tnear(ray, N, k),
+                           RTCRayN_tfar(ray, N, k), h))
       RTCRayN_tfar(ray, N, k) = -std::numeric_limits<float>::infinity();
   }
 }
 
-void DynamicSweepScene::cast(const float* origin_w, const float* dir_w, const double* t_s, std::size_t n, int stride,
-                             float tfar, int num_threads, float* t_hit, float* cos_incidence,
-                             unsigned char* object_hit) const {
-  if (n == 0 || objects_.empty()) return;
-  const std::size_t block = 16u * static_cast<std::size_t>(stride);
-  const long n_packets = static_cast<long>((n + block - 1) / block * static_cast<std::size_t>(stride));
-#pragma omp parallel num_threads(num_threads) if (num_threads > 1)
-  {
-    const FpModeGuard fp_mode;
-    TimedContext ctx;
-    rtcInitIntersectContext(&ctx.context);
-    ctx.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    ctx.t_s = t_s;
-    RTCRayHit16 rh;
-    alignas(64) int valid[16];
-#pragma omp for schedule(static)
-    for (long p = 0; p < n_packets; ++p) {
-      const std::size_t first = static_cast<std::size_t>(p / stride) * block + static_cast<std::size_t>(p % stride);
-      for (int j = 0; j < 16; ++j) {
-        const std::size_t idx = first + static_cast<std::size_t>(j) * stride;
-        const std::size_t i = std::min(idx, n - 1);
-        valid[j] = idx < n ? -1 : 0;
-        rh.ray.org_x[j] = origin_w[3 * i];
-        rh.ray.org_y[j] = origin_w[3 * i + 1];
-        rh.ray.org_z[j] = origin_w[3 * i + 2];
-        rh.ray.dir_x[j] = dir_w[3 * i];
-        rh.ray.dir_y[j] = dir_w[3 * i + 1];
-        rh.ray.dir_z[j] = dir_w[3 * i + 2];
-        rh.ray.tnear[j] = 0.0f;
-        rh.ray.tfar[j] = std::isfinite(t_hit[i]) ? t_hit[i] : tfar;  // only a nearer object replaces the static hit
-        rh.ray.time[j] = 0.0f;
-        rh.ray.mask[j] = 0xFFFFFFFFu;
-        rh.ray.id[j] = static_cast<unsigned>(i);  // the callback's index into t_s
-        rh.ray.flags[j] = 0;
-        rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect16(valid, scene_.get(), &ctx.context, &rh);
-      for (int j = 0; j < 16; ++j) {
-        if (valid[j] == 0 || rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
-        const std::size_t i = first + static_cast<std::size_t>(j) * stride;
-        const float nx = rh.hit.Ng_x[j], ny = rh.hit.Ng_y[j], nz = rh.hit.Ng_z[j];
-        t_hit[i] = rh.ray.tfar[j];
-        cos_incidence[i] = std::abs(rh.ray.dir_x[j] * nx + rh.ray.dir_y[j] * ny + rh.ray.dir_z[j] * nz) /
-                           std::sqrt(nx * nx + ny * ny + nz * nz);
-        if (object_hit) object_hit[i] = 1;
-      }
-    }
+void DynamicSweepScene::intersect16(const int* valid, RTCRayHit16& rayhit, const double* t_s) const {
+  TimedContext ctx;
+  rtcInitIntersectContext(&ctx.context);
+  ctx.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  ctx.t_s = t_s;
+  rtcIntersect16(valid, scene_.get(), &ctx.context, &rayhit);
+}
+
+double DynamicSweepScene::nearest_m(const Eigen::Vector3d& lo_w, const Eigen::Vector3d& hi_w) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Bounds& b : bounds_) {
+    const Eigen::Vector3d gap = (b.lo - hi_w).cwiseMax(lo_w - b.hi).cwiseMax(0.0);
+    best = std::min(best, gap.norm());
   }
+  return best;
 }
 
 }  // namespace winta::sim

@@ -41,24 +41,40 @@ class DynamicSweepScene {
   DynamicSweepScene(const DynamicSweepScene&) = delete;
   DynamicSweepScene& operator=(const DynamicSweepScene&) = delete;
 
-  // Rays i < n (origin_w, dir_w: 3 n floats, xyz interleaved; t_s: firing times on the run's
-  // clock) in the packets of cast_rays_packets (stride), after the static cast: where an object
-  // lies nearer than t_hit[i] (or, on a static miss, within tfar), t_hit[i] and cos_incidence[i]
-  // become the object's; object_hit[i] (may be null) is set to 1 there and left alone elsewhere.
-  void cast(const float* origin_w, const float* dir_w, const double* t_s, std::size_t n, int stride, float tfar,
-            int num_threads, float* t_hit, float* cos_incidence, unsigned char* object_hit = nullptr) const;
+  // A packet straight after its static cast (cast_rays_packets): each valid lane's tfar is its
+  // static hit or the max range, its hit.geomID reset to RTC_INVALID_GEOMETRY_ID and its ray id
+  // the index of its firing time in t_s (the run's clock) [s]. Lanes where an object lies nearer
+  // get the object's distance (tfar), normal (Ng) and hit.geomID 0; call with FTZ/DAZ set.
+  void intersect16(const int* valid, RTCRayHit16& rayhit, const double* t_s) const;
+  // The smallest distance from the box [lo_w, hi_w] (e.g. of the ray origins) to any object's
+  // bounds over the sweep [m]: a ray from inside the box that ends nearer meets no object.
+  double nearest_m(const Eigen::Vector3d& lo_w, const Eigen::Vector3d& hi_w) const;
 
  private:
   struct SceneDeleter { void operator()(RTCScene s) const { rtcReleaseScene(s); } };
   struct Bounds {
     Eigen::Vector3d lo, hi;
   };
+  // An object's motion over the sweep: linear = on one leg throughout, then p(t) = p_mid + v (t - t_mid)
+  // at a fixed yaw (exact up to rounding, with no path lookup or trigonometry per ray); else
+  // pose_at per ray.
+  struct Motion {
+    bool linear = false;
+    double t_mid_s = 0.0;
+    Eigen::Vector3d p_mid_w = Eigen::Vector3d::Zero();
+    Eigen::Vector2d v_w = Eigen::Vector2d::Zero();
+    double cos_yaw = 1.0, sin_yaw = 0.0;
+  };
+  // Object k at time t_s against one ray (intersect_dynamic_object with the sweep's motion).
+  bool intersect_at(std::size_t k, double t_s, const Eigen::Vector3d& origin_w, const Eigen::Vector3d& dir_w,
+                    double tnear, double tfar, ObjectHit& hit) const;
   static void bounds_fn(const RTCBoundsFunctionArguments* args);
   static void intersect_fn(const RTCIntersectFunctionNArguments* args);
   static void occluded_fn(const RTCOccludedFunctionNArguments* args);
 
   const std::vector<DynamicObject>& objects_;
   std::vector<Bounds> bounds_;
+  std::vector<Motion> motion_;
   std::unique_ptr<RTCSceneTy, SceneDeleter> scene_;
 };
 

@@ -163,6 +163,40 @@ LidarPoint make_point(const ScanRay& ray, double r, float cos_incidence) {
   return pt;
 }
 
+// The packet again against the moving objects, straight after its static cast: tfar already
+// holds each lane's static hit (or the max range), so only a nearer object replaces it.
+void cast_moving_packet(const MovingObjectsCast& moving, std::size_t first, int stride, const int* valid,
+                        RTCRayHit16& rh, float* t_hit, float* cos_incidence) {
+  float reach = 0.0f;
+  for (int j = 0; j < 16; ++j) {
+    if (valid[j] == 0) continue;
+    reach = std::max(reach, rh.ray.tfar[j]);
+    rh.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+    rh.ray.id[j] = static_cast<unsigned>(first + static_cast<std::size_t>(j) * stride);  // index into t_s
+  }
+  if (reach < moving.nearest_m) return;  // every ray ends before any object could begin
+  moving.scene->intersect16(valid, rh, moving.t_s);
+  for (int j = 0; j < 16; ++j) {
+    if (valid[j] == 0 || rh.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+    const std::size_t i = first + static_cast<std::size_t>(j) * stride;
+    const float nx = rh.hit.Ng_x[j], ny = rh.hit.Ng_y[j], nz = rh.hit.Ng_z[j];
+    t_hit[i] = rh.ray.tfar[j];
+    cos_incidence[i] = std::abs(rh.ray.dir_x[j] * nx + rh.ray.dir_y[j] * ny + rh.ray.dir_z[j] * nz) /
+                       std::sqrt(nx * nx + ny * ny + nz * nz);
+  }
+}
+
+// Bounding box of n ray origins (3 n floats).
+void origin_box(const float* origin_w, std::size_t n, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d o(origin_w[3 * i], origin_w[3 * i + 1], origin_w[3 * i + 2]);
+    lo = lo.cwiseMin(o);
+    hi = hi.cwiseMax(o);
+  }
+}
+
 }  // namespace
 
 SensorPoseW sensor_pose_w(const TruthSample& truth_b, const Mounting& mounting) {
@@ -181,7 +215,8 @@ LidarSimulator::LidarSimulator(const EmbreeScene& scene, const LidarOptions& opt
     : scene_(scene), options_(options), mounting_(mounting), pattern_(options), moving_objects_(std::move(moving_objects)) {}
 
 void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
-                       float tfar, int num_threads, float* t_hit, float* cos_incidence) {
+                       float tfar, int num_threads, float* t_hit, float* cos_incidence,
+                       const MovingObjectsCast* moving) {
   std::fill(t_hit, t_hit + n, std::numeric_limits<float>::infinity());
   std::fill(cos_incidence, cos_incidence + n, 0.0f);
   if (n == 0) return;
@@ -225,6 +260,7 @@ void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const fl
         t_hit[i] = rh.ray.tfar[j];
         cos_incidence[i] = std::abs(dot) / std::sqrt(nx * nx + ny * ny + nz * nz);
       }
+      if (moving) cast_moving_packet(*moving, first, stride, valid, rh, t_hit, cos_incidence);
     }
   }
 }
@@ -285,13 +321,16 @@ LidarScan LidarSimulator::scan(const TruthTrajectory& truth, double t_start_s, s
     cast_directions(poses, rb, m, jitter_u.empty() ? nullptr : jitter_u.data() + 2 * b0, half_div, origin_w.data(),
                     dir_w.data());
     // 2) cast in coherent packets
-    cast_rays_packets(scene_, origin_w.data(), dir_w.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
-                      cos_inc.data());
-    if (moving) {  // 2b) the moving objects at each ray's own time, where nearer than the static hit
+    //    (and the moving objects at each ray's own time, where nearer than the static hit)
+    MovingObjectsCast moving_cast;
+    if (moving) {
       for (std::size_t i = 0; i < m; ++i) t_fire[i] = t_start_s + rb[i].t_offset_s;
-      moving->cast(origin_w.data(), dir_w.data(), t_fire.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
-                   cos_inc.data());
+      Eigen::Vector3d lo, hi;
+      origin_box(origin_w.data(), m, lo, hi);
+      moving_cast = {moving.get(), t_fire.data(), static_cast<float>(moving->nearest_m(lo, hi) * (1.0 - 1e-5))};
     }
+    cast_rays_packets(scene_, origin_w.data(), dir_w.data(), m, stride, tfar, options_.num_threads, t_hit.data(),
+                      cos_inc.data(), moving ? &moving_cast : nullptr);
     // 3) measurement model, sequential in ray order (two draws per ray, hit or not)
     for (std::size_t i = 0; i < m; ++i) {
       const double u_drop = noise_rng.uniform();

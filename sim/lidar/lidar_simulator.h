@@ -26,6 +26,7 @@
 #include "core/lidar_scan.h"
 #include "core/mounting.h"
 #include "core/truth.h"
+#include "sim/lidar/dynamic_scene.h"
 #include "sim/lidar/embree_scene.h"
 #include "sim/lidar/lidar_options.h"
 #include "sim/lidar/scan_pattern.h"
@@ -66,14 +67,25 @@ class LidarSimulator {
   std::vector<DynamicObject> moving_objects_;
 };
 
+// The moving objects of a sweep for cast_rays_packets: each packet, once cast against the static
+// scene, is cast again against them (DynamicSweepScene::intersect16) unless all its rays ended
+// nearer than nearest_m (no object within reach).
+struct MovingObjectsCast {
+  const DynamicSweepScene* scene = nullptr;
+  const double* t_s = nullptr;  // firing time of ray i on the run's clock [s]
+  float nearest_m = 0.0f;       // a lower bound of every ray origin's distance to every object [m]
+};
+
 // Casts rays (origins/directions in w, SoA float) with rtcIntersect16 packets: packet p holds
 // rays first + j * stride (j < 16) of its block of 16 * stride rays. Outputs per ray the hit
 // distance (+inf on a miss) and |cos(incidence)|. num_threads > 1 splits packets with OpenMP.
 void cast_rays_packets(const EmbreeScene& scene, const std::vector<float>& origin_w, const std::vector<float>& dir_w,
                        int stride, float tfar, int num_threads, std::vector<float>& t_hit,
                        std::vector<float>& cos_incidence);
-// The same on n rays in caller-owned buffers (origin_w, dir_w: 3 n floats; t_hit, cos_incidence: n).
+// The same on n rays in caller-owned buffers (origin_w, dir_w: 3 n floats; t_hit, cos_incidence: n),
+// with the moving objects when `moving` is not null.
 void cast_rays_packets(const EmbreeScene& scene, const float* origin_w, const float* dir_w, std::size_t n, int stride,
-                       float tfar, int num_threads, float* t_hit, float* cos_incidence);
+                       float tfar, int num_threads, float* t_hit, float* cos_incidence,
+                       const MovingObjectsCast* moving = nullptr);
 
 }  // namespace winta::sim

@@ -127,6 +127,12 @@ DynamicObjectPose DynamicObject::pose_at(double t_s) const {
   return pose;
 }
 
+bool DynamicObject::moves_linearly(double t0_s, double t1_s) const {
+  if (!(length_ > 0.0) || options_.speed_mps == 0.0) return true;
+  const double u0 = unfolded_arc(std::min(t0_s, t1_s)), u1 = unfolded_arc(std::max(t0_s, t1_s));
+  return next_vertex_after(u0) > u1;
+}
+
 void DynamicObject::add_box(const Eigen::Vector2d& p, double heading_rad, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
   const double yaw = heading_rad + options_.yaw_deg * kPi / 180.0;
   const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));

@@ -64,6 +64,10 @@ class DynamicObject {
   // boxes at t0, t1 and at every waypoint passed in between (with the yaw before and after), which
   // holds the whole sweep because between waypoints the object only translates.
   void bounds(double t0_s, double t1_s, Eigen::Vector3d& lo_w, Eigen::Vector3d& hi_w) const;
+  // True when the object passes no waypoint or turn during [t0_s, t1_s]: then, for t and t_ref in
+  // there, its pose at t is pose_at(t_ref) moved by v_w_mps (t - t_ref) at the same yaw (up to
+  // rounding), which a sweep caster uses to spare a path lookup per ray.
+  bool moves_linearly(double t0_s, double t1_s) const;
 
   Shape shape() const { return shape_; }
   const Eigen::Vector3d& half_size_m() const { return half_size_; }  // box half extents; cylinder (r, r, h/2)

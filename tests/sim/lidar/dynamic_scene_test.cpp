@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "io/pcd.h"
 #include "lidar_test_world.h"
 #include "sim/lidar/lidar_simulator.h"
 
@@ -116,6 +118,72 @@ TEST(DynamicSweep, MovingBoxIsHitWhereItsPathPutsItAtEachRaysOwnTime) {
   const double dt = static_cast<double>(last->t_offset_s) - first->t_offset_s;
   ASSERT_GT(dt, 0.02);
   EXPECT_NEAR(first->x_m - last->x_m, v * dt, 1e-6);
+}
+
+TEST(DynamicSweep, NearestIsTheGapBetweenBoxes) {
+  // the lower bound the packet cull relies on: box to the objects' sweep bounds, 0 when they overlap
+  auto m = load_mjcf(wrap_world("<geom type='plane' size='0 0 1'/>"));
+  const EmbreeScene scene(m.get(), -1);
+  const std::vector<DynamicObject> objects = {DynamicObject(box({{20, 0}}, 0.0, {4, 2, 2})),   // x 18..22, y -1..1
+                                              DynamicObject(box({{0, -30}}, 0.0, {2, 2, 2}))};  // y -31..-29
+  const DynamicSweepScene sweep(scene.device(), objects, 0.0, 0.1);
+  const double pad = 1e-3 + 1e-6 * 22.0;  // the bounds' margin: 1 mm + 1e-6 of the largest |coordinate| (x 22)
+  EXPECT_NEAR(sweep.nearest_m({-1, -1, 0}, {1, 1, 1}), 17.0 - pad, 1e-5);
+  EXPECT_NEAR(sweep.nearest_m({-1, -1, 5}, {1, 1, 6}), std::hypot(17.0, 3.0), 2e-3);  // over the roof height
+  EXPECT_EQ(sweep.nearest_m({19, 0, 0}, {30, 1, 1}), 0.0);
+  const std::vector<DynamicObject> none;
+  EXPECT_EQ(DynamicSweepScene(scene.device(), none, 0.0, 0.1).nearest_m({0, 0, 0}, {1, 1, 1}),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(DynamicSweep, ObjectTurningMidSweepIsHitAtItsPathPose) {
+  // a box rounding a corner during the sweep (no single translation): each face point where the
+  // closed-form pose at the ray's time puts the face
+  auto m = load_mjcf(wrap_world("<geom type='plane' size='0 0 1'/>"));
+  const EmbreeScene scene(m.get(), -1);
+  DynamicObjectOptions o = box({{-10, 8}, {0, 8}, {0, 20}}, 10.0, {1, 1, 2});
+  o.start_offset_m = 9.5;  // the corner at t = 0.05 s, mid-sweep (10 Hz)
+  const DynamicObject obj(o);
+  ASSERT_FALSE(obj.moves_linearly(0.0, 0.1));
+  const LidarSimulator sim(scene, flat_fan(0.2), upright_mounting(), {obj});
+  const LidarScan s = sim.scan(linear_truth({0, 0, -1}, Eigen::Vector3d::Zero(), 0.0, 1.0), 0.0, 7, 0);
+  int n_obj = 0;
+  for (const LidarPoint& p : s.points) {
+    if (p.x_m < 5.0 || p.x_m > 12.0 || std::abs(p.y_m) > 12.0) continue;  // the ground plane is out of a flat fan
+    const DynamicObjectPose pose = obj.pose_at(p.t_offset_s);
+    // the sensor looks north (x = w y), y = w -x; the point lies on the object's surface
+    const Eigen::Vector2d rel(-p.y_m - pose.p_w_m.x(), p.x_m - pose.p_w_m.y());
+    EXPECT_NEAR(std::max(std::abs(rel.x()), std::abs(rel.y())), 0.5, 1e-4) << "t " << p.t_offset_s;
+    ++n_obj;
+  }
+  EXPECT_GT(n_obj, 3);
+}
+
+TEST(DynamicSweep, ThreadCountDoesNotChangeAScanWithMovingObjects) {
+  // 20 objects crossing a box city around a moving sensor: the same bytes on 1 and 2 threads, and
+  // some of the points come from the objects (else the check would be empty)
+  auto m = load_mjcf(test::box_city_xml(30));
+  const EmbreeScene scene(m.get(), -1);
+  std::vector<DynamicObjectOptions> crowd;
+  for (int k = 0; k < 20; ++k) {
+    const double y = -20.0 + 2.0 * k;
+    crowd.push_back(box({{-25, y}, {25, y}}, 2.0 + 0.4 * k, k % 3 ? Eigen::Vector3d(4.5, 1.8, 1.5)
+                                                                    : Eigen::Vector3d(0.5, 0.5, 1.75)));
+    crowd.back().start_offset_m = 2.5 * k;
+  }
+  LidarOptions o;
+  o.model = LidarModel::Mid360;
+  o.dropout_probability = 0.05;
+  o.beam_divergence_rad = 0.003;
+  const auto truth = linear_truth({0, 0, -1.8}, {3, 1, 0}, 0.3);
+  const std::string one = io::format_pcd(LidarSimulator(scene, o, upright_mounting(), make_dynamic_objects(crowd))
+                                             .scan(truth, 0.1, 42, 1));
+  o.num_threads = 2;
+  const std::string two = io::format_pcd(LidarSimulator(scene, o, upright_mounting(), make_dynamic_objects(crowd))
+                                             .scan(truth, 0.1, 42, 1));
+  EXPECT_EQ(one, two);
+  o.num_threads = 1;
+  EXPECT_NE(one, io::format_pcd(LidarSimulator(scene, o, upright_mounting()).scan(truth, 0.1, 42, 1)));
 }
 
 TEST(DynamicSweep, ParkedObjectEqualsTheSameStaticGeometry) {

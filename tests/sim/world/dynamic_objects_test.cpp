@@ -108,6 +108,28 @@ TEST(DynamicObject, SweepBoundsHoldEveryPose) {
   EXPECT_NEAR(hi.y(), 0.9, 2e-3);
 }
 
+TEST(DynamicObject, MovesLinearlyOnlyBetweenCorners) {
+  // L = 10 + 5 m at 2 m/s from 1 m along: the corner at t = 4.5 s, the ping-pong turn at 7 s
+  const DynamicObject car(path({{0, 0}, {10, 0}, {10, 5}}, 2.0, 1.0, "ping_pong"));
+  EXPECT_TRUE(car.moves_linearly(0.0, 0.1));
+  EXPECT_TRUE(car.moves_linearly(4.4, 4.49));
+  EXPECT_FALSE(car.moves_linearly(4.4, 4.6));  // round the corner
+  EXPECT_FALSE(car.moves_linearly(4.6, 4.4));  // either order
+  EXPECT_TRUE(car.moves_linearly(4.6, 6.9));
+  EXPECT_FALSE(car.moves_linearly(6.9, 7.1));  // the turn at the far end
+  EXPECT_TRUE(car.moves_linearly(7.1, 9.4));   // back along the last leg
+  // a loop's closing corner (the first waypoint) counts too: L = 40 m at 4 m/s, a lap every 10 s
+  const DynamicObject lap(path({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 4.0, 0.0, "loop"));
+  EXPECT_FALSE(lap.moves_linearly(9.9, 10.1));
+  EXPECT_TRUE(lap.moves_linearly(10.1, 12.4));
+  // linear: the pose anywhere in the interval is the pose at one time moved by v dt, same yaw
+  const DynamicObjectPose a = car.pose_at(5.0), b = car.pose_at(6.5);
+  EXPECT_NEAR((b.p_w_m.head<2>() - (a.p_w_m.head<2>() + 1.5 * a.v_w_mps)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(a.yaw_rad, b.yaw_rad);
+  // parked: always
+  EXPECT_TRUE(DynamicObject(path({{3, 4}}, 0.0, 0.0, "ping_pong")).moves_linearly(0.0, 100.0));
+}
+
 TEST(DynamicObject, OptionsNameWhatIsWrong) {
   auto first = [](const DynamicObjectOptions& o) {
     const auto bad = o.validate("obj");
