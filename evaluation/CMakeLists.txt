@@ -14,6 +14,8 @@ add_library(winta_evaluation STATIC
   wilcoxon.cpp
   chi_square.cpp
   nees_epochs.cpp
+  nees_epochs_log.cpp
+  nees_epochs_summary.cpp
   samplers.cpp
   sobol_indices.cpp
   run_record.cpp

@@ -25,19 +25,20 @@ NeesEpochSeries sample_nees_epochs(const std::vector<ErrorSample>& errors, NeesQ
   return s;
 }
 
-NeesEpochSummary aggregate_nees_epochs(const std::vector<NeesEpochSeries>& runs, double dof, double period_s,
-                                       double level, int min_runs) {
+void NeesEpochAccumulator::add(const NeesEpochSeries& r) {
+  for (std::size_t i = 0; i < r.epoch.size(); ++i) {
+    auto& a = acc_[r.epoch[i]];
+    a.first += r.nees[i];
+    ++a.second;
+  }
+  ++runs_;
+}
+
+NeesEpochSummary NeesEpochAccumulator::summary(double dof, double period_s, double level, int min_runs) const {
   if (!(dof > 0.0)) throw std::invalid_argument("aggregate_nees_epochs: dof must be > 0");
   if (!(level > 0.0 && level < 1.0)) throw std::invalid_argument("aggregate_nees_epochs: level must be in (0, 1)");
   if (!(period_s > 0.0)) throw std::invalid_argument("aggregate_nees_epochs: period_s must be > 0");
   if (min_runs < 1) throw std::invalid_argument("aggregate_nees_epochs: min_runs must be >= 1");
-  std::map<long long, std::pair<double, int>> acc;  // epoch -> (sum, count), in epoch order
-  for (const NeesEpochSeries& r : runs)
-    for (std::size_t i = 0; i < r.epoch.size(); ++i) {
-      auto& a = acc[r.epoch[i]];
-      a.first += r.nees[i];
-      ++a.second;
-    }
   NeesEpochSummary s;
   s.dof = dof;
   s.level = level;
@@ -45,7 +46,7 @@ NeesEpochSummary aggregate_nees_epochs(const std::vector<NeesEpochSeries>& runs,
   std::map<int, std::pair<double, double>> bounds;  // the interval depends on M only
   int inside = 0, above = 0;
   double sum = 0.0;
-  for (const auto& [k, a] : acc) {
+  for (const auto& [k, a] : acc_) {
     if (a.second < min_runs) continue;
     auto b = bounds.find(a.second);
     if (b == bounds.end()) b = bounds.emplace(a.second, nees_bounds(dof, a.second, level)).first;
@@ -65,6 +66,13 @@ NeesEpochSummary aggregate_nees_epochs(const std::vector<NeesEpochSeries>& runs,
   s.fraction_above = s.epochs ? static_cast<double>(above) / s.epochs : nan;
   s.mean_over_epochs = s.epochs ? sum / s.epochs : nan;
   return s;
+}
+
+NeesEpochSummary aggregate_nees_epochs(const std::vector<NeesEpochSeries>& runs, double dof, double period_s,
+                                       double level, int min_runs) {
+  NeesEpochAccumulator acc;
+  for (const NeesEpochSeries& r : runs) acc.add(r);
+  return acc.summary(dof, period_s, level, min_runs);
 }
 
 nlohmann::json to_json(const NeesEpochSummary& s) {

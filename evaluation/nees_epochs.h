@@ -7,6 +7,8 @@
 // an optimistic or a pessimistic one). The one-number time mean of a run stays a summary only.
 // Epochs are grid times k * period_s (the fused methods output on a 10 Hz grid, GNSS epochs included),
 // so every run of a batch has the same epochs; an epoch with fewer than min_runs runs is left out.
+#include <map>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,21 @@ struct NeesEpochSummary {
   double fraction_inside = 0.0;     // of those epochs, inside [lo, hi] (NaN without epochs)
   double fraction_above = 0.0;      // above hi (optimistic)
   double mean_over_epochs = 0.0;    // time mean of mean_k (the old one-number summary's analogue)
+};
+
+// The per-epoch sums of runs added one at a time, so that a batch can stream its runs instead of
+// holding them all. Each epoch's sum is taken in the order of add(): add the runs in run-index order
+// and the result does not depend on how the batch was run (threads, shards, resumes).
+class NeesEpochAccumulator {
+ public:
+  void add(const NeesEpochSeries& run);
+  int runs() const { return runs_; }  // series added
+  // Throws std::invalid_argument as aggregate_nees_epochs does.
+  NeesEpochSummary summary(double dof, double period_s, double level = 0.95, int min_runs = 2) const;
+
+ private:
+  std::map<long long, std::pair<double, int>> acc_;  // epoch -> (sum, count), in epoch order
+  int runs_ = 0;
 };
 
 // Throws std::invalid_argument for dof <= 0, level outside (0, 1), period_s <= 0 or min_runs < 1.

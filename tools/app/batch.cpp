@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/random.h"
+#include "evaluation/nees_epochs_log.h"
 #include "io/atomic_file.h"
 
 namespace winta::app {
@@ -57,6 +58,29 @@ RecordedRuns recorded_from(const std::vector<json>& lines) {
   return rec;
 }
 
+// The sidecar cut to the runs runs.jsonl keeps (the last line of a run wins; a torn tail, an orphan
+// left by a kill between the two appends and the lines of runs about to be rerun go), rewritten
+// atomically when anything changes.
+void normalise_sidecar(const std::string& path, const std::set<std::uint64_t>& kept) {
+  if (path.empty() || !std::filesystem::exists(path)) return;
+  const io::JsonlContent content = io::read_jsonl_lines(path);
+  std::map<std::uint64_t, std::size_t> last;
+  std::vector<std::uint64_t> run_of(content.lines.size());
+  for (std::size_t i = 0; i < content.lines.size(); ++i) {
+    run_of[i] = eval::nees_line_run(content.lines[i]);
+    last[run_of[i]] = i;
+  }
+  std::string text;
+  std::size_t kept_lines = 0;
+  for (std::size_t i = 0; i < content.lines.size(); ++i) {
+    if (!kept.count(run_of[i]) || last[run_of[i]] != i) continue;
+    text += content.lines[i];
+    text += '\n';
+    ++kept_lines;
+  }
+  if (content.torn_tail || kept_lines != content.lines.size()) io::write_file_atomic(path, text);
+}
+
 }  // namespace
 
 RecordedRuns read_recorded_runs(const std::string& runs_path) {
@@ -72,15 +96,18 @@ BatchReport run_batch(const BatchOptions& opt, const RunFunction& run) {
   const bool exists = std::filesystem::exists(opt.runs_path);
   const std::vector<json> lines = exists ? read_lines(opt.runs_path) : std::vector<json>{};
   const RecordedRuns recorded = recorded_from(lines);
+  std::set<std::uint64_t> kept_runs;
   if (exists) {
     std::ostringstream kept;
     for (const auto& j : lines) {
       const auto idx = j["run"].get<std::uint64_t>();
       if (opt.rerun_failed && recorded.failed.count(idx)) continue;
       kept << j.dump() << "\n";
+      kept_runs.insert(idx);
     }
     io::write_file_atomic(opt.runs_path, kept.str());
   }
+  normalise_sidecar(opt.nees_path, kept_runs);
 
   std::vector<std::uint64_t> pending;
   for (std::uint64_t i = 0; i < opt.runs; ++i) {
@@ -102,16 +129,21 @@ BatchReport run_batch(const BatchOptions& opt, const RunFunction& run) {
   for (long long k = 0; k < n_pending; ++k) {
     const std::uint64_t index = pending[static_cast<std::size_t>(k)];
     const std::uint64_t seed = derive_run_seed(opt.master_seed, index);
-    json rec;
+    RunOutput o;
     try {
-      rec = run(index, seed);
+      o = run(index, seed);
     } catch (const std::exception& e) {
-      rec = json{{"run", index}, {"seed", seed}, {"status", "failed"}, {"reason", std::string("exception: ") + e.what()},
-                 {"methods", json::object()}};
+      o.record = json{{"run", index}, {"seed", seed}, {"status", "failed"},
+                      {"reason", std::string("exception: ") + e.what()}, {"methods", json::object()}};
+      o.nees_line.clear();
     }
+    const json& rec = o.record;
     const std::string line = rec.dump();
 #pragma omp critical(winta_runs_jsonl)
     {
+      // sidecar first: a kill in between leaves an orphan sidecar line (dropped on resume), never
+      // a recorded run without its NEES
+      if (!opt.nees_path.empty() && !o.nees_line.empty()) io::append_line_durable(opt.nees_path, o.nees_line);
       io::append_line_durable(opt.runs_path, line);
       ++finished;
       if (rec.value("status", "") != "ok") ++failed;

@@ -3,6 +3,10 @@
 // OpenMP thread team, appending each finished run to OUT/runs.jsonl as one durable line the
 // moment it finishes. Nothing of a finished run is kept in memory, so memory stays flat in N;
 // an interrupted batch resumes from what runs.jsonl holds.
+// A run may also give a line of the sidecar OUT/nees_epochs.jsonl (its per-epoch NEES,
+// evaluation/nees_epochs_log.h). It is appended durably before the run's runs.jsonl line, so a
+// run recorded in runs.jsonl always has its sidecar line; a sidecar line whose run is not (or no
+// longer) in runs.jsonl is dropped when the batch starts, with the runs that --rerun-failed reruns.
 #include <cstdint>
 #include <functional>
 #include <set>
@@ -21,12 +25,19 @@ struct BatchOptions {
   bool rerun_failed = false;        // rerun exactly the runs recorded as "failed"
   bool progress = false;            // progress bar with ETA on stderr
   std::string runs_path;            // OUT/runs.jsonl
+  std::string nees_path;            // OUT/nees_epochs.jsonl; "" = no sidecar
 };
 
-// One run: index and seed in, one JSON object out (keys run, seed, status, reason, methods).
-// It must not throw for a failing run (record "failed" instead); if it throws anyway the batch
-// records the exception text as a failure.
-using RunFunction = std::function<nlohmann::json(std::uint64_t run_index, std::uint64_t run_seed)>;
+// What one run gives: its runs.jsonl record (keys run, seed, status, reason, methods) and its
+// nees_epochs.jsonl line ("" = none; only written when BatchOptions::nees_path is set).
+struct RunOutput {
+  nlohmann::json record;
+  std::string nees_line;
+};
+
+// One run: index and seed in, its output out. It must not throw for a failing run (record
+// "failed" instead); if it throws anyway the batch records the exception text as a failure.
+using RunFunction = std::function<RunOutput(std::uint64_t run_index, std::uint64_t run_seed)>;
 
 struct BatchReport {
   std::uint64_t already_done = 0;  // found in runs.jsonl at start

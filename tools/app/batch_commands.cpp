@@ -39,6 +39,7 @@ BatchOptions batch_options(const MonteCarloRequest& a, const Scenario& base) {
   opt.rerun_failed = a.rerun_failed;
   opt.progress = !a.quiet;
   opt.runs_path = a.out + "/runs.jsonl";
+  opt.nees_path = a.out + "/nees_epochs.jsonl";
   return opt;
 }
 
@@ -58,6 +59,20 @@ void prepare_batch_dir(const MonteCarloRequest& a, const json& batch, const Scen
   write_resolved_scenario(a.out, base);
 }
 
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(l);
+  return out;
+}
+
+void write_nees_lines(const std::string& path, const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& l : lines) text += l + "\n";
+  io::write_file_atomic(path, text);
+}
+
 // The error series and events of a run, for the report's figures and WinTA-GIL timeline.
 void write_series(const std::string& dir, const RunResult& r) {
   std::vector<Trajectory> trajs;
@@ -70,12 +85,16 @@ void write_series(const std::string& dir, const RunResult& r) {
   io::write_file_atomic(dir + "/events.jsonl", events_jsonl(r.methods));
 }
 
-// Every rank's records gathered at rank 0, merged and written as DIR/runs.jsonl there.
+// Every rank's records and sidecar lines gathered at rank 0, merged and written as DIR/runs.jsonl
+// and DIR/nees_epochs.jsonl there.
 std::vector<eval::RunRecord> gather_ranks(const MpiSession& mpi, const std::vector<eval::RunRecord>& records,
-                                          const std::string& dir) {
+                                          const std::string& nees_path, const std::string& dir) {
   std::ostringstream mine;
   for (const auto& r : records) mine << eval::to_json_line(r) << "\n";
   const auto texts = mpi.gather(mine.str());
+  std::string mine_nees;
+  for (const auto& l : io::read_jsonl_lines(nees_path).lines) mine_nees += l + "\n";
+  const auto nees_texts = mpi.gather(mine_nees);
   if (!mpi.root()) return {};
   std::vector<std::vector<eval::RunRecord>> parts;
   for (std::size_t r = 0; r < texts.size(); ++r) {
@@ -86,6 +105,9 @@ std::vector<eval::RunRecord> gather_ranks(const MpiSession& mpi, const std::vect
   std::ostringstream lines;
   for (const auto& r : merged) lines << eval::to_json_line(r) << "\n";
   io::write_file_atomic(dir + "/runs.jsonl", lines.str());
+  std::vector<std::vector<std::string>> nees_parts;
+  for (const auto& t : nees_texts) nees_parts.push_back(split_lines(t));
+  write_nees_lines(dir + "/nees_epochs.jsonl", eval::merge_nees_lines(nees_parts));
   return merged;
 }
 
@@ -121,6 +143,7 @@ int run_monte_carlo(const MonteCarloRequest& a, std::ostream& out) {
     opt.shard_count = static_cast<std::uint64_t>(mpi.size());
     std::filesystem::create_directories(a.out + "/ranks");
     opt.runs_path = a.out + "/ranks/" + std::to_string(mpi.rank()) + ".jsonl";
+    opt.nees_path = a.out + "/ranks/" + std::to_string(mpi.rank()) + ".nees_epochs.jsonl";
     opt.progress = opt.progress && mpi.root();
   }
 
@@ -134,11 +157,11 @@ int run_monte_carlo(const MonteCarloRequest& a, std::ostream& out) {
       try {
         s = scenario_for_run(doc, base, seed);
       } catch (const ScenarioError& e) {
-        return eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what()));
+        return RunOutput{eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what())), ""};
       }
       const RunResult r = execute_run(s, *worlds.get(s), seed);
       if (index < series_runs && !r.failed) write_series(a.out + "/series/" + std::to_string(index), r);
-      return eval::to_json(to_run_record(r, index));
+      return batch_run_output(r, index, s);
     });
   } catch (...) {
     batch_error = std::current_exception();
@@ -150,7 +173,7 @@ int run_monte_carlo(const MonteCarloRequest& a, std::ostream& out) {
 
   auto records = eval::read_runs_jsonl_file(opt.runs_path, /*tolerate_truncated_tail=*/true);
   if (mpi.size() > 1) {
-    records = gather_ranks(mpi, records, a.out);
+    records = gather_ranks(mpi, records, opt.nees_path, a.out);
     if (!mpi.root()) return 0;
     out << "mpi: " << mpi.size() << " ranks gathered at rank 0\n";
   }
@@ -164,6 +187,8 @@ int run_monte_carlo(const MonteCarloRequest& a, std::ostream& out) {
 
 int merge_batches(const MergeRequest& a, std::ostream& out) {
   std::vector<std::vector<eval::RunRecord>> parts;
+  std::vector<std::vector<std::string>> nees_parts;
+  std::vector<std::string> without_nees;
   json reference;
   std::string name;
   for (const auto& dir : a.inputs) {
@@ -177,18 +202,28 @@ int merge_batches(const MergeRequest& a, std::ostream& out) {
       throw std::invalid_argument(bj + ": expected the same scenario, runs and master seed as " + a.inputs.front() +
                                   ", found a different batch");
     parts.push_back(eval::read_runs_jsonl_file(dir + "/runs.jsonl", /*tolerate_truncated_tail=*/true));
+    if (std::filesystem::exists(dir + "/nees_epochs.jsonl")) {
+      nees_parts.push_back(io::read_jsonl_lines(dir + "/nees_epochs.jsonl").lines);
+    } else {
+      without_nees.push_back(dir);
+    }
   }
   const auto merged = eval::merge_run_records(parts);
+  const auto merged_nees = eval::merge_nees_lines(nees_parts);
   prepare_output_dir(a.out, a.force ? OutDirMode::Force : OutDirMode::Fresh);
   std::ostringstream lines;
   for (const auto& r : merged) lines << eval::to_json_line(r) << "\n";
   io::write_file_atomic(a.out + "/runs.jsonl", lines.str());
+  if (!nees_parts.empty()) write_nees_lines(a.out + "/nees_epochs.jsonl", merged_nees);
   reference["shard"] = {0, 1};
   io::write_file_atomic(a.out + "/batch.json", reference.dump(2) + "\n");
   const std::uint64_t expected = reference.value("runs", 0ull);
   out << "merged " << merged.size() << " runs from " << a.inputs.size() << " directories";
   if (merged.size() != expected) out << " (batch has " << expected << " runs: " << expected - merged.size() << " missing)";
   out << "\n";
+  if (!nees_parts.empty() && !without_nees.empty())
+    out << "nees_epochs: no nees_epochs.jsonl in " << without_nees.size() << " of " << a.inputs.size()
+        << " directories (e.g. " << without_nees.front() << "): their runs have no per-epoch NEES\n";
   const json summary = write_batch_summary(a.out, name, merged);
   print_summary_table(out, summary);
   return 0;

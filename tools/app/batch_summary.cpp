@@ -1,9 +1,12 @@
 #include "app/batch_summary.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "estimator/methods/method_id.h"
+#include "evaluation/nees_epochs_summary.h"
 #include "evaluation/summary.h"
 #include "evaluation/summary_tables.h"
 #include "io/atomic_file.h"
@@ -13,11 +16,19 @@ using nlohmann::json;
 
 json write_batch_summary(const std::string& dir, const std::string& scenario_name,
                          const std::vector<eval::RunRecord>& records) {
-  const json summary = eval::summarize_batch(records);
+  json summary = eval::summarize_batch(records);
+  const std::string sidecar = dir + "/nees_epochs.jsonl";
+  std::optional<eval::NeesBatchSummary> nees;
+  if (std::filesystem::exists(sidecar)) {
+    nees = eval::summarize_nees_epochs(sidecar, records);
+    summary["nees_epochs"] = eval::nees_summary_json(*nees);
+    io::write_file_atomic(dir + "/nees_epochs.json", eval::nees_epochs_json(*nees).dump() + "\n");
+  }
   io::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
   const std::vector<eval::NamedSummary> named = {{scenario_name, summary}};
   std::ostringstream md, tex;
   eval::write_summary_markdown(md, named);
+  if (nees) eval::write_nees_markdown(md, *nees);
   eval::write_summary_latex(tex, named);
   io::write_file_atomic(dir + "/summary.md", md.str());
   io::write_file_atomic(dir + "/summary.tex", tex.str());

@@ -46,6 +46,29 @@ eval::RunRecord to_run_record(const RunResult& r, std::uint64_t run_index) {
                           r.failed ? std::optional<std::string>(r.failure_reason) : std::nullopt);
 }
 
+eval::RunNeesEpochs to_nees_epochs(const RunResult& r, std::uint64_t run_index, double period_s) {
+  eval::RunNeesEpochs n;
+  n.run = run_index;
+  n.seed = r.sim.seed;
+  n.period_s = period_s;
+  if (r.failed || r.reference.kind != ReferenceKind::Truth) return n;
+  for (const auto& m : r.methods) {
+    if (!m.applicable) continue;
+    const std::vector<eval::ErrorSample> errors =
+        eval::compute_errors(m.result.trajectory, r.reference.truth, r.eval_context.opts.truth_tolerance_s);
+    eval::MethodNeesEpochs e{
+        eval::at_float_precision(eval::sample_nees_epochs(errors, eval::NeesQuantity::Heading, period_s)),
+        eval::at_float_precision(eval::sample_nees_epochs(errors, eval::NeesQuantity::Position, period_s))};
+    if (!e.heading.epoch.empty() || !e.position.epoch.empty()) n.methods[m.name] = std::move(e);
+  }
+  return n;
+}
+
+RunOutput batch_run_output(const RunResult& r, std::uint64_t run_index, const Scenario& scenario) {
+  const double period_s = 1.0 / scenario.estimator.options.output_rate_hz;
+  return {eval::to_json(to_run_record(r, run_index)), eval::to_nees_line(to_nees_epochs(r, run_index, period_s))};
+}
+
 void write_resolved_scenario(const std::string& dir, const Scenario& scenario) {
   io::write_file_atomic(dir + "/scenario.resolved.json", scenario_to_json(scenario).dump(2) + "\n");
 }

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "app/batch.h"
 #include "app/method_runs.h"
 #include "app/reference.h"
 #include "app/scenario.h"
 #include "app/simulate_streams.h"
 #include "app/world_assets.h"
 #include "evaluation/evaluation_context.h"
+#include "evaluation/nees_epochs_log.h"
 #include "evaluation/run_evaluation.h"
 #include "evaluation/run_record.h"
 
@@ -41,6 +43,12 @@ RunResult execute_run(const Scenario& scenario, const WorldAssets& world, std::u
 
 // The runs.jsonl record of a run (no wall-clock figures).
 eval::RunRecord to_run_record(const RunResult& r, std::uint64_t run_index);
+// The nees_epochs.jsonl record of a run: each evaluated method's heading and position NEES at the
+// epochs k * period_s of its output (period_s = 1 / estimator.output_rate_hz, the fused methods'
+// grid); no methods when the run failed as a whole.
+eval::RunNeesEpochs to_nees_epochs(const RunResult& r, std::uint64_t run_index, double period_s);
+// What a batch keeps of a run of `scenario`: its runs.jsonl record and nees_epochs.jsonl line.
+RunOutput batch_run_output(const RunResult& r, std::uint64_t run_index, const Scenario& scenario);
 
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& run);
 // The resolved scenario, written once per output directory.

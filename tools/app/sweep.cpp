@@ -213,15 +213,16 @@ json run_sweep(const std::string& out_dir, const std::string& scenario_name, con
     bo.threads = std::max(1, opt.threads);
     bo.progress = opt.progress;
     bo.runs_path = dir + "/runs.jsonl";
+    bo.nees_path = dir + "/nees_epochs.jsonl";
     const auto report = run_batch(bo, [&](std::uint64_t index, std::uint64_t seed) {
       Scenario s;
       try {
         s = scenario_for_run(doc, base, seed, points[k].fixed);
       } catch (const ScenarioError& e) {
-        return eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what()));
+        return RunOutput{eval::to_json(eval::failed_run(index, seed, std::string("scenario draw: ") + e.what())), ""};
       }
       const auto world = worlds.get(s);
-      return eval::to_json(to_run_record(execute_run(s, *world, seed), index));
+      return batch_run_output(execute_run(s, *world, seed), index, s);
     });
     auto records = eval::read_runs_jsonl_file(bo.runs_path, /*tolerate_truncated_tail=*/true);
     write_batch_summary(dir, base.name, records);
