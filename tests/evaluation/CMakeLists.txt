@@ -8,7 +8,8 @@ winta_add_gtest(NAME winta_eval_statistics_test LABEL unit
   SOURCES statistics_test.cpp wilcoxon_test.cpp chi_square_test.cpp nees_epochs_test.cpp samplers_test.cpp
   LIBS winta_evaluation)
 winta_add_gtest(NAME winta_eval_batch_test LABEL unit
-  SOURCES run_record_test.cpp summary_test.cpp sweep_test.cpp report_series_test.cpp
+  SOURCES run_record_test.cpp summary_test.cpp sweep_test.cpp report_series_test.cpp nees_epochs_log_test.cpp
+          nees_epochs_summary_test.cpp
   LIBS winta_evaluation)
 winta_add_gtest(NAME winta_eval_report_test LABEL unit
   SOURCES report_test.cpp

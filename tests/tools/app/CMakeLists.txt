@@ -23,3 +23,7 @@ winta_add_gtest(NAME app_stress_world_tests LABEL integration
 winta_add_gtest(NAME app_realism_tests LABEL integration
   SOURCES realism_test.cpp
   LIBS winta_app)
+# run_batch's sidecar nees_epochs.jsonl through threads, kills, resumes and --rerun-failed (fake runs).
+winta_add_gtest(NAME app_batch_tests LABEL unit
+  SOURCES batch_test.cpp
+  LIBS winta_app)
