@@ -14,6 +14,13 @@ add_test(NAME cli_batch_resilience
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_batch_resilience PROPERTIES LABELS integration TIMEOUT 600)
 
+# Per-epoch NEES (issue 16): recomputed from the sidecar; shards merged, kills + resumes, a resumed
+# batch without a sidecar.
+add_test(NAME cli_nees_epochs
+  COMMAND /usr/bin/python3 ${_cli}/nees_epochs_batch.py $<TARGET_FILE:winta> ${_cli}/data/short_mc.json --runs 6 --kills 3
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_nees_epochs PROPERTIES LABELS integration TIMEOUT 300)
+
 # Same seed -> same bytes: threads 1 vs 2, shards merged vs one batch, `winta run` twice.
 add_test(NAME cli_determinism
   COMMAND /usr/bin/python3 ${_cli}/determinism.py $<TARGET_FILE:winta> ${_cli}/data/short_mc.json --runs 4

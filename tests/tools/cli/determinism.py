@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Determinism at CLI level (issue 9, ctest cli_determinism): the same seed gives identical bytes
   * runs.jsonl content (sorted by run) for `winta mc --threads 1` vs `--threads 2`,
-  * shards 0/2 + 1/2 merged with `winta merge` vs one batch,
+  * shards 0/2 + 1/2 merged with `winta merge` vs one batch (also summary.json/md, the per-epoch
+    NEES nees_epochs.json and its sidecar nees_epochs.jsonl),
   * every output file of `winta run` run twice (only files that by design hold wall-clock
     figures may differ; they are listed in WALL_CLOCK and reported),
   * `winta run --batch-run 1` reproduces run 1 of the batch (seed, monte_carlo.vary draws, every
@@ -66,7 +67,9 @@ def main():
         sh([winta, "merge", s0, s1, "--out", merged])
         if sorted_lines(os.path.join(merged, "runs.jsonl")) != a:
             fails.append("shards 0/2 + 1/2 merged differ from one batch")
-        for name in ("summary.json", "summary.md"):
+        if sorted_lines(os.path.join(merged, "nees_epochs.jsonl")) != sorted_lines(os.path.join(t2, "nees_epochs.jsonl")):
+            fails.append("nees_epochs.jsonl of the merged shards differs from the 2-thread batch's")
+        for name in ("summary.json", "summary.md", "nees_epochs.json"):
             pa, pb = os.path.join(t1, name), os.path.join(merged, name)
             if os.path.exists(pa) and os.path.exists(pb) and open(pa, "rb").read() != open(pb, "rb").read():
                 fails.append("%s of the merged shards differs from the single batch's" % name)

@@ -2,8 +2,9 @@
 """`mpirun -np 2 winta mc` == a 1-process `winta mc` (build option WINTA_MPI, issue 7).
 
 Usage: mpi_mc_test.py WINTA_BINARY MPIEXEC   (cwd = source dir)
-Checks: runs.jsonl (sorted by run) and summary.json of the 2-rank batch equal the single-process
-batch's; the per-rank record files partition the runs (rank r has the indices i % 2 == r);
+Checks: runs.jsonl (sorted by run), summary.json and the per-epoch NEES (nees_epochs.jsonl sorted,
+nees_epochs.json) of the 2-rank batch equal the single-process batch's; the per-rank record and
+sidecar files partition the runs (rank r has the indices i % 2 == r);
 --resume under mpirun recomputes nothing.
 """
 import json
@@ -46,12 +47,19 @@ try:
         failures.append("mpi runs.jsonl differs from the 1-process batch:\n%s\n%s" % (a, b))
     if os.path.exists(m + "/summary.json") and json.load(open(m + "/summary.json")) != json.load(open(s + "/summary.json")):
         failures.append("mpi summary.json differs from the 1-process batch's")
+    if lines(m + "/nees_epochs.jsonl") != lines(s + "/nees_epochs.jsonl") or len(lines(m + "/nees_epochs.jsonl")) != 4:
+        failures.append("mpi nees_epochs.jsonl (per-epoch NEES sidecar) differs from the 1-process batch's")
+    if os.path.exists(m + "/nees_epochs.json") and open(m + "/nees_epochs.json", "rb").read() != open(s + "/nees_epochs.json", "rb").read():
+        failures.append("mpi nees_epochs.json differs from the 1-process batch's")
     for r in (0, 1):
         idx = sorted(json.loads(l)["run"] for l in lines("%s/ranks/%d.jsonl" % (m, r)))
         if idx != [i for i in range(4) if i % 2 == r]:
             failures.append("rank %d ran %s" % (r, idx))
+        idx = sorted(json.loads(l)["run"] for l in lines("%s/ranks/%d.nees_epochs.jsonl" % (m, r)))
+        if idx != [i for i in range(4) if i % 2 == r]:
+            failures.append("rank %d's nees sidecar holds %s" % (r, idx))
     p = run(MPI + [WINTA, "mc", SCEN, "--runs", "4", "--quiet", "--out", m, "--resume"])
-    if "0 run now" not in p.stdout or lines(m + "/runs.jsonl") != b:
+    if "0 run now" not in p.stdout or lines(m + "/runs.jsonl") != b or lines(m + "/nees_epochs.jsonl") != lines(s + "/nees_epochs.jsonl"):
         failures.append("--resume under mpirun: " + p.stdout)
     run(MPI + [WINTA, "mc", SCEN, "--runs", "4", "--quiet", "--out", m], expect=2)  # not fresh: rank 0 refuses, all exit
 finally:
