@@ -15,10 +15,12 @@ Reads (every input is optional; a missing or broken one only drops its figure):
                               "position_only": ["gnss_only", ..]}
   DIR/sweep.json              make_sweep_json() output (grid or sampled with "sobol")
   DIR/series/<run>/events.jsonl  optional: every method's events (WinTA-GIL's windows, refusals, injections)
+  DIR/nees_epochs.json        per-epoch NEES over the runs per method (nees_epochs_json(), `winta mc`)
 Writes DIR/figures/*.png + *.svg, DIR/report.md linking them and DIR/report.html (self-contained:
 figures embedded, tables sortable, no network).
 Figures: report_figures.py, report_decisions.py (WinTA-GIL's decisions), report_paired.py (sweep
-paired differences); page: report_page.py; input readers and method labels: report_io.py.
+paired differences), report_nees.py (per-epoch NEES); page: report_page.py; input readers and
+method labels: report_io.py.
 """
 import argparse
 import math
@@ -34,6 +36,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_decisions import batch_counts, counts_table, fig_batch_counts, fig_timeline, representative  # noqa: E402
 from report_figures import fig_distributions, fig_error_vs_time, fig_sweep, fig_trajectory, save  # noqa: E402
 from report_io import HEADLINE, load_json, load_run_dir, load_runs, load_series, method_order, name, warn  # noqa: E402
+from report_nees import fig_nees_epochs, nees_table  # noqa: E402
 from report_page import to_html, to_markdown  # noqa: E402
 from report_paired import sweep_figures  # noqa: E402
 
@@ -74,7 +77,8 @@ TITLES = {"heading_error_vs_time": "Heading error over time", "position_error_vs
 def title_of(stem):
     if stem in TITLES:
         return TITLES[stem]
-    for prefix, what in (("dist_", "Distribution of "), ("paired_heatmap_", "Paired difference per sweep point: "),
+    for prefix, what in (("nees_epochs_", "Per-epoch NEES: "), ("dist_", "Distribution of "),
+                         ("paired_heatmap_", "Paired difference per sweep point: "),
                          ("sweep_", "Sweep: "), ("heatmap_", "Sweep heat map: "), ("tornado_sobol_", "Sobol indices: "),
                          ("tornado_", "Sweep tornado: ")):
         if stem.startswith(prefix):
@@ -135,6 +139,7 @@ class Report:
         self.step("runs.jsonl", lambda: self.runs.extend(load_runs(os.path.join(d, "runs.jsonl"))))
         self.step("series", lambda: self.series.extend(load_series(d, max_series_runs)))
         self.sweep = self.read_json("sweep.json")
+        self.nees = self.read_json("nees_epochs.json")
         root = os.path.join(d, "series")
         self.n_saved = sum(os.path.exists(os.path.join(root, r, "truth.tum")) for r in os.listdir(root)) \
             if os.path.isdir(root) else None
@@ -182,6 +187,9 @@ class Report:
             self.fig("WinTA-GIL counts", lambda: fig_batch_counts(self.counts, figdir, made, save))
         if len(runs) > 1:
             self.step("distributions", lambda: fig_distributions(runs, figdir, made))
+        if self.nees:
+            for stem, cap in self.step("per-epoch NEES", lambda: fig_nees_epochs(self.nees, figdir, made, save)) or []:
+                self.captions[stem] = cap
         if self.sweep:
             self.step("sweep", lambda: fig_sweep(self.sweep, figdir, made))
             for stem, cap in self.step("sweep paired", lambda: sweep_figures(self.sweep, figdir, made, save)) or []:
@@ -195,6 +203,8 @@ class Report:
                                                                    r.get("failed", "?"))))
             out += self.step("summary table", lambda: summary_table(self.summary)) or []
             out += self.step("paired table", lambda: paired_table(self.summary, self.runs)) or []
+            if self.summary.get("nees_epochs"):
+                out += self.step("per-epoch NEES table", lambda: nees_table(self.summary["nees_epochs"])) or []
         elif self.n_total:
             out.append(("p", "%d runs in runs.jsonl (no summary.json)." % len(self.runs)))
         elif self.runs:

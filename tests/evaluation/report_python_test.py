@@ -129,6 +129,24 @@ check("3 of the 8 saved series are plotted" in series_caption(3, 8, 8) and "--ma
       series_caption(3, 8, 8), "plotted < saved: " + series_caption(3, 8, 8))
 eq(series_caption(1, None), "", "a single run has no batch to speak of")
 
+# ---- report_nees: one figure per method with per-epoch values, none for a method without; the table
+import report_nees  # noqa: E402
+nees = {"period_s": 0.1, "level": 0.95, "runs": 4, "runs_without_series": 1, "methods": {
+    "baseline": {"heading": {"dof": 1.0, "epochs": 3, "fraction_inside": 2 / 3, "fraction_above": 1 / 3,
+                             "mean_over_epochs": 1.5, "n_runs": 4, "t_s": [0.0, 0.1, 0.2], "runs": [4, 4, 4],
+                             "mean": [1.0, 0.9, 2.6], "lo": [0.25, 0.25, 0.25], "hi": [2.5, 2.5, 2.5]}},
+    "gnss_only": {"position": {"dof": 3.0, "epochs": 0, "t_s": [], "runs": [], "mean": [], "lo": [], "hi": []}}}}
+with tempfile.TemporaryDirectory() as d:
+    made = []
+    from report_figures import save
+    caps = report_nees.fig_nees_epochs(nees, d, made, save)
+    eq(made, ["nees_epochs_baseline"], "a per-epoch NEES figure for the method with epochs only")
+    check(os.path.exists(os.path.join(d, "nees_epochs_baseline.png")), "per-epoch NEES png written")
+    check("67 % of the epochs inside (33 % above" in caps[0][1], "caption states the fractions: " + caps[0][1])
+table = report_nees.nees_table({"level": 0.95, "runs": 4, "runs_without_series": 1, "methods": {
+    "baseline": {"heading": {"epochs": 3, "fraction_inside": 2 / 3, "fraction_above": 1 / 3}}}})
+eq(table[1][2], [[report_io.name("baseline"), "67 % (33 % above), 3 epochs", "--"]], "per-epoch NEES table row")
+
 # ---- report_io: labels and roles come from evaluation/method_labels.json
 labels = json.load(open("evaluation/method_labels.json"))["methods"]
 eq(len(labels), 9, "nine methods")
