@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Determinism at CLI level (issue 9, ctest cli_determinism): the same seed gives identical bytes
-  * runs.jsonl content (sorted by run) for `winta mc --threads 1` vs `--threads 2`,
+  * runs.jsonl content and the per-epoch NEES sidecar nees_epochs.jsonl (sorted by run) for
+    `winta mc --threads 1` vs `--threads 2`,
   * shards 0/2 + 1/2 merged with `winta merge` vs one batch (also summary.json/md, the per-epoch
     NEES nees_epochs.json and its sidecar nees_epochs.jsonl),
   * every output file of `winta run` run twice (only files that by design hold wall-clock
@@ -67,6 +68,12 @@ def main():
         sh([winta, "merge", s0, s1, "--out", merged])
         if sorted_lines(os.path.join(merged, "runs.jsonl")) != a:
             fails.append("shards 0/2 + 1/2 merged differ from one batch")
+        for d in (t1, t2, merged):
+            for name in ("nees_epochs.jsonl", "nees_epochs.json"):
+                if not os.path.exists(os.path.join(d, name)):
+                    raise RuntimeError("%s: no %s (per-epoch NEES)" % (d, name))
+        if sorted_lines(os.path.join(t1, "nees_epochs.jsonl")) != sorted_lines(os.path.join(t2, "nees_epochs.jsonl")):
+            fails.append("nees_epochs.jsonl differs between --threads 1 and --threads 2")
         if sorted_lines(os.path.join(merged, "nees_epochs.jsonl")) != sorted_lines(os.path.join(t2, "nees_epochs.jsonl")):
             fails.append("nees_epochs.jsonl of the merged shards differs from the 2-thread batch's")
         for name in ("summary.json", "summary.md", "nees_epochs.json"):
