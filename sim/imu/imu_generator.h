@@ -1,7 +1,8 @@
 #pragma once
 // IMU generator: physics-rate truth -> measured increments (or interval-mean rates) on the
 // fixed output grid k / rate_hz. Ideal increments come from imu_kinematics.h, errors from
-// imu_error_model.h (randomness: Rng(run_seed, RandomStream::Imu)).
+// imu_error_model.h (randomness: Rng(run_seed, RandomStream::Imu)), vibration (if enabled) from
+// vibration.h (Rng(run_seed, RandomStream::ImuVibration)).
 #include <cstdint>
 #include <vector>
 

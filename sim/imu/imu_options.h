@@ -23,6 +23,8 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/imu/vibration_options.h"
+
 namespace winta::sim {
 
 enum class ImuOutput { Increments, Rates };  // "increments" (default) or "rates" (interval mean)
@@ -55,6 +57,10 @@ struct ImuOptions {
   double accel_saturation_g = 1e9;               // measurement range +-[g]
 
   double noise_scale = 1.0;  // multiplies every random error sigma above (0 = ideal sensor) [-]
+
+  // Engine and road vibration, point-sampled with aliasing (vibration.h); off by default and
+  // independent of the preset above (a sensor preset says nothing about the vehicle).
+  VibrationOptions vibration;
 
   // Names each bad field ("rate_hz must be > 0"); empty when valid.
   std::vector<std::string> validate() const;

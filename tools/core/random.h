@@ -23,6 +23,7 @@ enum class RandomStream : std::uint64_t {
   Estimator = 9,
   ImuClock = 10,      // IMU stamp jitter (sim/timing)
   GnssFalseFix = 11,  // RTK wrong-ambiguity fixes (sim/gnss/false_fix.h)
+  ImuVibration = 12,  // engine phases and road-resonance noise (sim/imu/vibration.h)
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mixer.
