@@ -148,6 +148,7 @@ Scenario parse_scenario(const ScenarioDocument& doc_in, bool check_route_in_worl
   check_struct(doc, "/vehicle", s.vehicle.validate(), keys["vehicle"]);
   check_struct(doc, "/route", s.route.validate(), keys["route"]);
   check_struct(doc, "/imu", s.imu.validate(), keys["imu"]);
+  check_struct(doc, "/imu/vibration", s.imu.vibration.validate(), keys["imu"]["vibration"]);
   check_struct(doc, "/gnss", s.gnss.validate(), keys["gnss"]);
   check_struct(doc, "/lidar", s.lidar.validate(), keys["lidar"]);
   check_struct(doc, "/timing", s.timing.validate(s.imu.rate_hz), keys["timing"]);

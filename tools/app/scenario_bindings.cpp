@@ -115,6 +115,50 @@ void bind_route(Binder& b, sim::RouteOptions& o) {
   b.field("stop_at_end", o.stop_at_end, "brake to rest at the end of the route");
 }
 
+void bind_vibration(Binder& b, sim::VibrationOptions& o) {
+  if (b.reading()) {
+    std::string preset = o.preset;
+    b.field("preset", preset, sim::vibration_preset_names(),
+            "named vibration preset (off; car: fitted to the real car log drive_0708; robot); the other keys override it");
+    if (preset != o.preset) o = sim::vibration_preset(preset);
+  } else {
+    b.field("preset", o.preset, sim::vibration_preset_names(),
+            "named vibration preset (off; car: fitted to the real car log drive_0708; robot); the other keys override it");
+  }
+  b.field("scale", o.scale, between(0.0, 100.0), "multiplies every vibration amplitude [-]");
+  b.field("engine_idle_rpm", o.engine_idle_rpm, between(0.0, 20000.0), "engine speed at standstill [rpm]");
+  b.field("engine_rpm_per_mps", o.engine_rpm_per_mps, between(0.0, 1000.0), "engine speed gained per m/s [rpm/(m/s)]");
+  b.field("engine_max_rpm", o.engine_max_rpm, between_above(0.0, 30000.0), "engine speed cap [rpm]");
+  b.field("engine_order", o.engine_order, between_above(0.0, 50.0),
+          "harmonic order: frequency = order * rpm / 60 (2 = firing of a 4-cylinder) [-]");
+  b.field("engine_gyro_rms_deg_s", o.engine_gyro_rms_deg_s, "engine harmonic RMS per body axis (FRD), each in [0, 1000] [deg/s]");
+  b.field("engine_accel_rms_mps2", o.engine_accel_rms_mps2, "engine harmonic RMS per body axis, each in [0, 1000] [m/s^2]");
+  static const char* kFloor[][4] = {
+      {"engine_floor1_hz", "engine_floor1_damping", "engine_floor1_gyro_rms_deg_s", "engine_floor1_accel_rms_mps2"},
+      {"engine_floor2_hz", "engine_floor2_damping", "engine_floor2_gyro_rms_deg_s", "engine_floor2_accel_rms_mps2"}};
+  for (int j = 0; j < sim::kEngineFloorModes; ++j) {
+    sim::ResonanceMode& m = o.engine_floor[j];
+    b.field(kFloor[j][0], m.hz, between_above(0.0, 5000.0), "engine-floor resonance centre, aliased like the road modes [Hz]");
+    b.field(kFloor[j][1], m.damping, between(0.01, 0.95), "engine-floor resonance damping ratio [-]");
+    b.field(kFloor[j][2], m.gyro_rms_deg_s, "engine-floor RMS per body axis, at every speed, each in [0, 1000] [deg/s]");
+    b.field(kFloor[j][3], m.accel_rms_mps2, "engine-floor RMS per body axis, at every speed, each in [0, 1000] [m/s^2]");
+  }
+  b.field("road_ref_speed_mps", o.road_ref_speed_mps, between_above(0.0, 100.0), "speed at which the road RMS values hold [m/s]");
+  b.field("road_speed_exponent", o.road_speed_exponent, between(0.0, 4.0),
+          "road RMS ~ (speed / ref)^this, 0 below 0.05 m/s (0.5 = ISO 8608 waviness 2) [-]");
+  static const char* kHz[] = {"road1_hz", "road2_hz", "road3_hz"};
+  static const char* kDamping[] = {"road1_damping", "road2_damping", "road3_damping"};
+  static const char* kGyro[] = {"road1_gyro_rms_deg_s", "road2_gyro_rms_deg_s", "road3_gyro_rms_deg_s"};
+  static const char* kAccel[] = {"road1_accel_rms_mps2", "road2_accel_rms_mps2", "road3_accel_rms_mps2"};
+  for (int m = 0; m < sim::kRoadModes; ++m) {
+    b.field(kHz[m], o.road[m].hz, between_above(0.0, 5000.0),
+            "road resonance centre; above Nyquist it aliases, as in an IMU without anti-alias filter [Hz]");
+    b.field(kDamping[m], o.road[m].damping, between(0.01, 0.95), "road resonance damping ratio [-]");
+    b.field(kGyro[m], o.road[m].gyro_rms_deg_s, "road resonance RMS per body axis at the ref speed, each in [0, 1000] [deg/s]");
+    b.field(kAccel[m], o.road[m].accel_rms_mps2, "road resonance RMS per body axis at the ref speed, each in [0, 1000] [m/s^2]");
+  }
+}
+
 void bind_imu(Binder& b, sim::ImuOptions& o) {
   if (b.reading()) {
     std::string preset = o.preset;
@@ -145,6 +189,9 @@ void bind_imu(Binder& b, sim::ImuOptions& o) {
   b.field("accel_quantization_mps", o.accel_quantization_mps, kNonNeg, "velocity increment LSB, 0 = off [m/s]");
   b.field("accel_saturation_g", o.accel_saturation_g, kPos, "accel range [g]");
   b.field("noise_scale", o.noise_scale, between(0.0, 100.0), "multiplies every random error sigma [-]");
+  b.object("vibration", o.vibration, bind_vibration,
+           "engine harmonics + speed-scaled road resonances, point-sampled with aliasing (off by default); "
+           "vary or sweep one axis as imu.vibration.road1_gyro_rms_deg_s.1 once the whole array is set");
 }
 
 void bind_outage(Binder& b, sim::GnssOutage& o) {

@@ -67,7 +67,7 @@ if(WINTA_FUZZ)
   set(_loader_sources
     tools/app/scenario_document.cpp tools/app/scenario_reader.cpp tools/app/binder.cpp
     tools/app/scenario.cpp tools/app/scenario_bindings.cpp
-    sim/imu/imu_options.cpp sim/gnss/gnss_options.cpp sim/lidar/lidar_options.cpp sim/timing/timing_options.cpp
+    sim/imu/imu_options.cpp sim/imu/vibration_options.cpp sim/gnss/gnss_options.cpp sim/lidar/lidar_options.cpp sim/timing/timing_options.cpp
     estimator/ins/error_state_ekf.cpp estimator/ins/initialization.cpp estimator/ins/strapdown.cpp
     estimator/ins/static_detector.cpp estimator/ins/motion_alignment.cpp
     estimator/ins/covariance_utils.cpp estimator/lio/lio_options.cpp
