@@ -1,5 +1,5 @@
 winta_add_gtest(NAME sim_imu_tests LABEL unit
-  SOURCES imu_generator_test.cpp imu_options_test.cpp reference_strapdown_test.cpp
+  SOURCES imu_generator_test.cpp imu_options_test.cpp reference_strapdown_test.cpp vibration_test.cpp
   LIBS winta_sim_imu)
 winta_add_gtest(NAME sim_imu_allan_tests LABEL statistical
   SOURCES allan_test.cpp
