@@ -169,6 +169,45 @@ TEST(Scenario, RealismKeysAreDrawnPerRun) {
                  "/monte_carlo/vary/timing.gnss_latency_s");
 }
 
+// imu.vibration (issue 18 part 3): off by default, a preset plus overrides, each bad value
+// refused with its pointer, one axis of an amplitude drawable per run.
+TEST(Scenario, VibrationKeysAreOffByDefaultRefusedWithTheirKeyAndDrawnPerRun) {
+  EXPECT_FALSE(parse_scenario(doc_of(R"({"name":"m","duration_s":30})"), false).imu.vibration.enabled());
+  const Scenario car = parse_scenario(
+      doc_of(R"({"name":"m","duration_s":30,"imu":{"vibration":{"preset":"car","road2_hz":44}}})"), false);
+  EXPECT_TRUE(car.imu.vibration.enabled());
+  EXPECT_EQ(car.imu.vibration.preset, "car");
+  EXPECT_EQ(car.imu.vibration.road[1].hz, 44.0);
+  EXPECT_EQ(car.imu.vibration.road[0].hz, sim::vibration_preset("car").road[0].hz);
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"preset":"truck"}}})", "/imu/vibration/preset");
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"road1_damping":1.5}}})",
+                 "/imu/vibration/road1_damping");
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"engine_gyro_rms_deg_s":[0,-1,0]}}})",
+                 "/imu/vibration/engine_gyro_rms_deg_s");
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"road3_accel_rms_mps2":[0,1]}}})",
+                 "/imu/vibration/road3_accel_rms_mps2");
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"scale":-1}}})", "/imu/vibration/scale");
+  expect_refused(R"({"name":"x","duration_s":30,"imu":{"vibration":{"rpm":900}}})", "/imu/vibration/rpm");
+
+  const ScenarioDocument d = doc_of(R"({"name":"x","duration_s":30,"imu":{"vibration":{"preset":"car","road1_gyro_rms_deg_s":[0.5,2,0.5]}},
+      "monte_carlo":{"vary":{"imu.vibration.scale":{"uniform":[0.5,2]},"imu.vibration.road1_gyro_rms_deg_s.1":{"uniform":[1,3]},
+      "imu.vibration.preset":{"choice":["car","robot"]}}}})");
+  const Scenario base = parse_scenario(d, false);
+  int robot = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const Scenario s = scenario_for_run(d, base, seed);
+    EXPECT_GE(s.imu.vibration.scale, 0.5);
+    EXPECT_LT(s.imu.vibration.scale, 2.0);
+    EXPECT_GE(s.imu.vibration.road[0].gyro_rms_deg_s.y(), 1.0);
+    EXPECT_LT(s.imu.vibration.road[0].gyro_rms_deg_s.y(), 3.0);
+    robot += s.imu.vibration.preset == "robot";
+  }
+  EXPECT_GT(robot, 5);
+  EXPECT_LT(robot, 35);
+  expect_refused(R"({"name":"x","duration_s":30,"monte_carlo":{"vary":{"imu.vibration.road1_damping":{"uniform":[0.1,3]}}}})",
+                 "/monte_carlo/vary/imu.vibration.road1_damping");
+}
+
 TEST(Scenario, EveryBundledScenarioIsValid) {
   int n = 0;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(WINTA_SOURCE_DIR) / "scenarios")) {
