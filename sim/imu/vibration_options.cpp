@@ -1,6 +1,7 @@
 #include "sim/imu/vibration_options.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace winta::sim {
@@ -13,17 +14,25 @@ bool VibrationOptions::enabled() const {
   return any;
 }
 
+namespace {
+std::string num(double v) {  // shortest readable form: 1000, 0.01, -1
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
 std::vector<std::string> VibrationOptions::validate() const {
   std::vector<std::string> e;
   auto in = [&e](double v, double lo, double hi, const std::string& name, bool open_lo) {
     const bool ok = std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi;
-    if (!ok) e.push_back(name + " must be in " + (open_lo ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!ok) e.push_back(name + " must be in " + (open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]");
   };
   auto amplitudes = [&e](const Eigen::Vector3d& v, double hi, const std::string& name) {
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(v[i]) || v[i] < 0.0 || v[i] > hi)
-        e.push_back(name + " must hold 3 values in [0, " + std::to_string(hi) + "], element " + std::to_string(i) +
-                    " is " + std::to_string(v[i]));
+        e.push_back(name + " must hold 3 values in [0, " + num(hi) + "], element " + std::to_string(i) + " is " +
+                    num(v[i]));
   };
   in(scale, 0.0, 100.0, "scale", false);
   in(engine_idle_rpm, 0.0, 20000.0, "engine_idle_rpm", false);
