@@ -1,8 +1,10 @@
 #include "sim/imu/vibration.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/rotation.h"
 
