@@ -84,7 +84,7 @@ if(WINTA_FUZZ)
     sim/imu/imu_options.cpp sim/imu/vibration_options.cpp sim/gnss/gnss_options.cpp sim/lidar/lidar_options.cpp sim/timing/timing_options.cpp
     estimator/ins/error_state_ekf.cpp estimator/ins/initialization.cpp estimator/ins/strapdown.cpp
     estimator/ins/static_detector.cpp estimator/ins/motion_alignment.cpp
-    estimator/ins/covariance_utils.cpp estimator/lio/lio_options.cpp
+    estimator/ins/covariance_utils.cpp estimator/ins/gyro_yaw_change.cpp estimator/lio/lio_options.cpp
     estimator/methods/estimator_options.cpp estimator/methods/method_id.cpp estimator/winta/winta_options.cpp
     evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/divergence.cpp evaluation/error_series.cpp)
   list(TRANSFORM _loader_sources PREPEND ${PROJECT_SOURCE_DIR}/)
