@@ -61,6 +61,12 @@ add_test(NAME cli_moving_start_cases
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_moving_start_cases PROPERTIES LABELS integration TIMEOUT 600)
 
+# `winta export --batch-run I` is run I of the batch (its seed and its vary draws).
+add_test(NAME cli_export_batch_run
+  COMMAND /usr/bin/python3 ${_cli}/export_batch_run.py $<TARGET_FILE:winta> ${PROJECT_SOURCE_DIR}/scenarios/paper/street02.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_export_batch_run PROPERTIES LABELS integration TIMEOUT 300)
+
 # Black-box mutational fuzzing of `winta validate` (fuzz/fuzz_cli.py): the real binary end to end,
 # including the route-in-world check that fuzz_scenario_loader leaves out; a fixed seed and input
 # count, so a finding reproduces. Exit codes other than 0/2, or exit 2 without a file name, fail.
