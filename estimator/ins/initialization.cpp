@@ -136,9 +136,9 @@ LevelledStart start_in_motion(const LocalNedFrame& frame, const std::vector<ImuS
   const std::string why_not_static = st.found ? "static start ended before the first fix"
                                               : "no static start (" + st.end_reason + ")";
   Eigen::Vector3d bg = Eigen::Vector3d::Zero();
-  if (st.found) {  // the static mean still holds, seen in the standstill's own attitude
+  if (st.found && o.init_gyro_bias) {  // the static mean still holds, seen in the standstill's own attitude
     s.C_n_b_standstill = standstill_attitude(frame, imu, st, heading.yaw_rad, gnss[i0].t_s);
-    if (o.init_gyro_bias) bg = static_gyro_bias(frame, s.C_n_b_standstill, st);
+    bg = static_gyro_bias(frame, s.C_n_b_standstill, st);
   }
   s.errors0.gyro_bias_b_rad_s = bg;
   s.velocity_sigma_mps = o.moving_velocity_sigma_mps;

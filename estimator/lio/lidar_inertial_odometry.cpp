@@ -132,8 +132,8 @@ bool LidarInertialOdometry::standstill_refuted_by(const LioState& predicted) {
   return true;
 }
 
-// While settling, a registration whose position correction is consistent with the prior's
-// covariance counts towards settle_scans; an inconsistent one starts the count again. Degenerate
+// While settling, a registration whose pose correction (rotation and position) is consistent with
+// the prior's covariance counts towards settle_scans; an inconsistent one starts the count again. Degenerate
 // scans neither count nor reset (their correction says little either way).
 void LidarInertialOdometry::update_settling(const LioState& prior) {
   if (!settling_) return;

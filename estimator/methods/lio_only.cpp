@@ -7,6 +7,7 @@
 // drift accumulated since the start (random walk in distance, lio_drift_model.h).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/rotation.h"
 #include "estimator/ins/gyro_yaw_change.h"
@@ -34,9 +35,9 @@ std::pair<Eigen::Vector3d, Eigen::Quaterniond> lio_at(const std::vector<Odometry
 // transient would freeze the transient's yaw error into the whole trajectory (math.md, "After a
 // refuted standstill", 4). Without a usable epoch after it, the start epoch.
 std::size_t anchor_epoch(const EstimatorInput& in, std::size_t start_index, GnssStatus min_status) {
-  const auto last = std::find_if(in.lio.rbegin(), in.lio.rend(), [](const OdometrySample& s) { return s.settling; });
-  if (last == in.lio.rend() || last == in.lio.rbegin()) return start_index;
-  const double t_settled = (last - 1)->t_s;
+  const std::optional<std::size_t> settled = first_settled_index(in.lio);
+  if (!settled || *settled == 0) return start_index;
+  const double t_settled = in.lio[*settled].t_s;
   for (std::size_t i = start_index; i < in.gnss.size(); ++i) {
     const GnssSample& g = in.gnss[i];
     if (g.t_s >= t_settled - 1e-6 && static_cast<int>(g.status) >= static_cast<int>(min_status) &&

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "evaluation/heading_observations.h"
 #include "evaluation/odometry_drift.h"
@@ -45,10 +46,8 @@ void add_odometry_health(const TruthTrajectory& truth, const std::vector<Odometr
   v["lio_segment_yaw_drift_deg_per_100m"] = d.segment_yaw_drift_deg_per_100m;
   // when the odometry stopped flagging its outputs `settling` after a start in motion, from its
   // first output (0: never flagged; NaN: still settling at the end)
-  const auto last = std::find_if(lio.rbegin(), lio.rend(), [](const OdometrySample& o) { return o.settling; });
-  v["lio_settling_s"] = last == lio.rend() ? 0.0
-                        : last == lio.rbegin() ? std::nan("")
-                                               : (last - 1)->t_s - lio.front().t_s;
+  const std::optional<std::size_t> settled = first_settled_index(lio);
+  v["lio_settling_s"] = !settled ? std::nan("") : *settled == 0 ? 0.0 : lio[*settled].t_s - lio.front().t_s;
 }
 
 void evaluate_against_truth(const Reference& ref, const SensorStreams& streams, const eval::EvaluationContext& ctx,

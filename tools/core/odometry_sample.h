@@ -1,6 +1,11 @@
 #pragma once
 // One output of a LiDAR-inertial odometry, in its own local frame l (gravity-aligned, z down,
 // yaw = 0 and origin at the start pose). Produced by winta's LIO or read from a TUM file on replay.
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -26,5 +31,14 @@ struct OdometrySample {
   // with its own prediction for a while (LioOptions::settle_scans). Replayed trajectories: false.
   bool settling = false;
 };
+
+// Index of the first output after the last `settling` one: 0 when none is flagged (or there are
+// none), nullopt when the odometry is still settling at its last output.
+inline std::optional<std::size_t> first_settled_index(const std::vector<OdometrySample>& lio) {
+  const auto last = std::find_if(lio.rbegin(), lio.rend(), [](const OdometrySample& s) { return s.settling; });
+  if (last == lio.rend()) return 0;
+  if (last == lio.rbegin()) return std::nullopt;
+  return static_cast<std::size_t>(lio.rend() - last);
+}
 
 }  // namespace winta
