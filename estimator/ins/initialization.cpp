@@ -1,5 +1,6 @@
 #include "estimator/ins/initialization.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,6 +34,16 @@ std::vector<std::string> InitOptions::validate() const {
   if (!(course_min_speed_mps >= 0.0)) bad.push_back("course_min_speed_mps must be >= 0");
   positive(course_yaw_sigma_deg, "course_yaw_sigma_deg");
   return bad;
+}
+
+InitialHeading heading_at(const InitialHeading& prior, const std::vector<ImuSample>& imu, double t_s, double lat_rad) {
+  if (!prior.t_s || std::abs(*prior.t_s - t_s) < 1e-9) return prior;
+  InitialHeading out = prior;
+  const double t_a = std::min(*prior.t_s, t_s), t_b = std::max(*prior.t_s, t_s);
+  const double turn = gyro_yaw_change(imu, Eigen::Quaterniond::Identity(), t_a, t_b, lat_rad, YawAnchor::AtStart);
+  out.yaw_rad = wrap_pi(prior.yaw_rad + (t_s > *prior.t_s ? turn : -turn));
+  out.t_s = t_s;
+  return out;
 }
 
 std::pair<double, double> level_from_specific_force(const Eigen::Vector3d& f) {
@@ -202,8 +213,9 @@ Initialization initialize_navigation(const LocalNedFrame& frame, const std::vect
   init.static_start = detect_static_start(imu, gnss, o, noise);
   const StaticStart& st = init.static_start;
   const bool static_at_fix = st.found && g0.t_s <= st.t_end_s + 1e-9;
-  const LevelledStart start = static_at_fix ? start_static(frame, gnss, i0, heading, st, o, ekf)
-                                            : start_in_motion(frame, imu, gnss, i0, heading, st, o);
+  const InitialHeading h0 = heading_at(heading, imu, g0.t_s, frame.origin().lat_rad);
+  const LevelledStart start = static_at_fix ? start_static(frame, gnss, i0, h0, st, o, ekf)
+                                            : start_in_motion(frame, imu, gnss, i0, h0, st, o);
   init.first_gnss_index = start.gnss_index;
   init.in_motion = !static_at_fix;
   init.note = start.note;

@@ -9,6 +9,7 @@
 //    IMU cannot gyrocompass (Earth rate 15 deg/h is below its bias), see estimator/docs/math.md;
 //  - position from the first usable GNSS epoch minus the rotated lever arm.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,11 +26,19 @@
 
 namespace winta::est {
 
-// Heading prior of the body at the start: yaw of R_n_b (ZYX) and its 1-sigma.
+// Heading prior of the body: yaw of R_n_b (ZYX) at time t_s and its 1-sigma. A method that starts
+// at another epoch (the in-motion alignment's third fix, lio_only after the LIO settled, the first
+// FIX after a start in an outage) carries the yaw there by the gyro (heading_at).
 struct InitialHeading {
   double yaw_rad = 0.0;    // [rad]
   double sigma_rad = 0.0;  // [rad]; 0 = exact (a tiny floor keeps P positive definite)
+  std::optional<double> t_s;  // [s] the epoch the yaw belongs to; none = whichever epoch a method starts at
 };
+
+// The prior carried to t_s by the body-z yaw rate (gyro_yaw_change from a level attitude: the
+// start's roll and pitch are not known yet; for a ground vehicle that tilt turns yaw at second
+// order). Unchanged if the prior has no time or already belongs to t_s.
+InitialHeading heading_at(const InitialHeading& prior, const std::vector<ImuSample>& imu, double t_s, double lat_rad);
 
 // Roll and pitch [rad] of R_n_b from a static specific force f_b = C_b_n (0, 0, -g).
 std::pair<double, double> level_from_specific_force(const Eigen::Vector3d& f_b_mps2);

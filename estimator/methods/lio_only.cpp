@@ -68,14 +68,17 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
                                              : init.first_gnss_index;
   const GnssSample& g0 = in.gnss[i0];
   const auto [p_l0, q_l0] = lio_at(in.lio, g0.t_s);
-  // the prior is the yaw at the start epoch; aligned later, it is carried there by the gyro, backwards
-  // from the settled attitude at g0 (the start epoch's is the transient's: seq003 moving run 15 has a
-  // 57 deg pitch there, which turned a 90 deg turn into 102.5 deg integrated forwards)
-  const double t_prior = in.gnss[init.first_gnss_index].t_s;
+  // the prior is the yaw at its own epoch (the first GNSS epoch in simulation, before an in-motion
+  // alignment's third fix); aligned later, it is carried there by the gyro, backwards from the settled
+  // attitude at g0 (the start epoch's is the transient's: seq003 moving run 15 has a 57 deg pitch
+  // there, which turned a 90 deg turn into 102.5 deg integrated forwards)
+  const double t_prior = in.heading_prior.t_s.value_or(in.gnss[init.first_gnss_index].t_s);
   const double yaw_prior_at_g0 =
-      i0 == init.first_gnss_index
+      std::abs(t_prior - g0.t_s) < 1e-9
           ? in.heading_prior.yaw_rad
-          : in.heading_prior.yaw_rad + gyro_yaw_change(in.imu, q_l0, t_prior, g0.t_s, in.origin.lat_rad, YawAnchor::AtEnd);
+          : in.heading_prior.yaw_rad + (t_prior < g0.t_s ? 1.0 : -1.0) *
+                                           gyro_yaw_change(in.imu, q_l0, std::min(t_prior, g0.t_s), std::max(t_prior, g0.t_s),
+                                                           in.origin.lat_rad, t_prior < g0.t_s ? YawAnchor::AtEnd : YawAnchor::AtStart);
   const double psi0 = wrap_pi(yaw_prior_at_g0 - yaw_from_quat(q_l0));
   const Eigen::Matrix3d R_n_l = Eigen::AngleAxisd(psi0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   // the IMU position at g0: antenna minus the lever arm rotated with the aligned LIO attitude

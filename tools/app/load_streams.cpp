@@ -115,6 +115,7 @@ est::InitialHeading initial_heading(const ReplayDescription& d, const ReplayData
   const double t_start = gnss.empty() ? 0.0 : gnss.front().t_s;
   if (h.source == "truth") {
     out.yaw_rad = yaw_from_quat(data.truth.interpolate(t_start).q_n_b);
+    out.t_s = t_start;
     note = "truth .nav yaw at the first GNSS epoch";
     return out;
   }
@@ -129,6 +130,7 @@ est::InitialHeading initial_heading(const ReplayDescription& d, const ReplayData
     for (const auto& s : data.imu)
       if (s.t_s > t_start && s.t_s <= gnss[i].t_s) dyaw += s.dtheta_b_rad.z();
     out.yaw_rad = wrap_pi(course - dyaw);
+    out.t_s = t_start;
     std::ostringstream os;
     os << std::fixed << std::setprecision(2) << "GNSS course " << course * kRadToDeg << " deg at t = " << gnss[i].t_s
        << " s (" << speed << " m/s) minus gyro yaw change " << dyaw * kRadToDeg << " deg since the filter start";

@@ -60,6 +60,7 @@ void draw_heading_prior(const Scenario& s, SimulatedRun& r) {
   const double error_rad = sigma * rng.normal();
   r.streams.heading_prior.yaw_rad = wrap_pi(yaw_true + error_rad);
   r.streams.heading_prior.sigma_rad = sigma;
+  r.streams.heading_prior.t_s = t0;
   r.heading_prior_error_deg = wrap_pi(error_rad) * kRadToDeg;
 }
 

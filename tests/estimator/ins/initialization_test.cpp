@@ -26,6 +26,30 @@ TEST(Initialization, LevelFromSpecificForceInvertsTheStaticModel) {
   }
 }
 
+// A level body turning at a planted 0.1 rad/s at the equator (no vertical Earth rate): the prior
+// carried forwards and backwards in time moves by exactly the turn; a prior without a time stays.
+TEST(Initialization, HeadingPriorIsCarriedToAnotherEpochByTheGyro) {
+  std::vector<ImuSample> imu;
+  const double dt = 0.005, rate = 0.1;
+  for (int k = 1; k <= 1000; ++k) {
+    ImuSample s;
+    s.t_s = k * dt;
+    s.dt_s = dt;
+    s.dtheta_b_rad = Eigen::Vector3d(0.0, 0.0, rate * dt);
+    s.dvel_b_mps = Eigen::Vector3d(0.0, 0.0, -9.8 * dt);
+    imu.push_back(s);
+  }
+  const InitialHeading prior{0.3, 0.05, 1.0};
+  const InitialHeading later = heading_at(prior, imu, 3.0, 0.0);
+  EXPECT_NEAR(later.yaw_rad, 0.3 + rate * 2.0, 1e-9);
+  EXPECT_NEAR(*later.t_s, 3.0, 1e-12);
+  EXPECT_EQ(later.sigma_rad, prior.sigma_rad);
+  EXPECT_NEAR(heading_at(prior, imu, 0.5, 0.0).yaw_rad, 0.3 - rate * 0.5, 1e-9);
+  EXPECT_EQ(heading_at(prior, imu, 1.0, 0.0).yaw_rad, 0.3);
+  const InitialHeading untimed{0.3, 0.05, std::nullopt};
+  EXPECT_EQ(heading_at(untimed, imu, 3.0, 0.0).yaw_rad, 0.3);
+}
+
 TEST(Initialization, DetectsStaticStartLevelsAndRemovesGyroBias) {
   test::DriveProfile prof;
   prof.static_s = 8.0;
@@ -37,7 +61,7 @@ TEST(Initialization, DetectsStaticStartLevelsAndRemovesGyroBias) {
   for (auto& s : d.imu) s.dtheta_b_rad += bg * s.dt_s;
   const Eigen::Vector3d l(0.5, 0.0, -1.2);
   const auto gnss = test::make_gnss<Rng>(d, l, 1.0, Eigen::Vector3d(0.01, 0.01, 0.02), nullptr);
-  InitialHeading h{prof.yaw0_rad + 0.05, 0.1};
+  InitialHeading h{prof.yaw0_rad + 0.05, 0.1, std::nullopt};
   const Initialization init = initialize_navigation(LocalNedFrame(d.origin), d.imu, gnss, Mounting{l, {}, {}}, h,
                                                     InitOptions{}, EkfOptions{});
   ASSERT_TRUE(init.ok) << init.reason;
@@ -91,7 +115,7 @@ TEST(Initialization, AStandstillBeforeTheFirstFixRemovesTheEarthRateInItsOwnHead
   const NavState& at_fix = d.truth[static_cast<std::size_t>(t_fix * prof.rate_hz)];
   const double turn = wrap_pi(yaw_from_quat(at_fix.q_n_b) - prof.yaw0_rad);
   ASSERT_GT(std::abs(turn), 0.35);  // the drive turns between standstill and fix
-  const InitialHeading h{yaw_from_quat(at_fix.q_n_b), 0.01};
+  const InitialHeading h{yaw_from_quat(at_fix.q_n_b), 0.01, std::nullopt};
   const Initialization init = initialize_navigation(LocalNedFrame(d.origin), d.imu, gnss, Mounting{}, h,
                                                     InitOptions{}, EkfOptions{});
   ASSERT_TRUE(init.ok) << init.reason;
@@ -126,7 +150,7 @@ TEST(Initialization, VelocityFromTwoCoarseFixesCarriesTheirNoise) {
   const test::SyntheticDrive d = test::make_drive(prof);
   const Eigen::Vector3d sigma(15.0, 15.0, 25.0);
   const auto gnss = test::make_gnss<Rng>(d, Eigen::Vector3d::Zero(), 1.0, sigma, nullptr);
-  const InitialHeading h{prof.yaw0_rad, 0.1};
+  const InitialHeading h{prof.yaw0_rad, 0.1, std::nullopt};
   const Initialization init = initialize_navigation(LocalNedFrame(d.origin), d.imu, gnss, Mounting{}, h,
                                                     InitOptions{}, EkfOptions{});
   ASSERT_TRUE(init.ok) << init.reason;

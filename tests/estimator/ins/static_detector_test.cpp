@@ -61,7 +61,7 @@ TEST(StaticDetector, AStartInMotionIsNeverAStandstill) {
       // inside a found static start, and the initialization aligns in motion
       const Initialization init = initialize_navigation(LocalNedFrame(c.drive.origin), c.drive.imu, c.gnss,
                                                         Mounting{Eigen::Vector3d(0.3, 0.0, -1.0), {}, {}},
-                                                        InitialHeading{0.3, 0.05}, InitOptions{}, EkfOptions{});
+                                                        InitialHeading{0.3, 0.05, std::nullopt}, InitOptions{}, EkfOptions{});
       ASSERT_TRUE(init.ok) << init.reason;
       EXPECT_TRUE(init.in_motion);
       EXPECT_FALSE(init.static_start.found);

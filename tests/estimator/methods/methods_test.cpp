@@ -38,7 +38,7 @@ Fixture make_fixture(bool gnss_noise, double turn_rate_rad_s = test::DriveProfil
   f.input.gnss = test::make_gnss(f.drive, f.input.mounting.p_b_antenna_m, 1.0, Eigen::Vector3d(0.01, 0.01, 0.02),
                                  gnss_noise ? &rng : nullptr);
   f.input.lio = test::make_lio(f.drive, 10.0);
-  f.input.heading_prior = {prof.yaw0_rad, 0.5 * kDegToRad};
+  f.input.heading_prior = {prof.yaw0_rad, 0.5 * kDegToRad, std::nullopt};
   return f;
 }
 
@@ -412,7 +412,7 @@ namespace {
 // way its name says, on the same input (the paper's ablation study needs nothing else to differ).
 TEST(Methods, AblationsAndTheConsistentVariantReachTheirCodePaths) {
   Fixture f = make_fixture(true);
-  f.input.heading_prior = {f.input.heading_prior.yaw_rad + 20.0 * kDegToRad, 30.0 * kDegToRad};
+  f.input.heading_prior = {f.input.heading_prior.yaw_rad + 20.0 * kDegToRad, 30.0 * kDegToRad, std::nullopt};
   // two FLOAT epochs inside the startup window: the quality filter drops them (a window restart),
   // no_quality_filter keeps them
   for (auto& g : f.input.gnss)
