@@ -106,7 +106,8 @@ md = ["# Paper suite: combined tables", "",
       ", ".join("%s %s" % (LABEL[s], nruns[s]) for s in scen), ""]
 
 # Table II analog
-cols = ["lio_only", "gnss_ins", "baseline", "winta_gil"]
+cols = ["lio_only", "gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"]
+PAPER_COLS = 4  # the paper has no consistent variant
 md += ["## Table II analog: startup-phase heading RMSE [deg] (`startup_heading_rmse_deg`)", "",
        "| Dataset | " + " | ".join(DISPLAY[c] for c in cols) + " | paper (Fast-LIO / KF-GINS / Baseline / WinTA-GIL) |",
        "|---|" + "---|" * (len(cols) + 1)]
@@ -120,24 +121,47 @@ for s in scen:
         row.append(txt + pval(S[s], c, "startup_heading_rmse_deg"))
     md.append("| %s | %s | %s |" % (LABEL[s], " | ".join(row), " / ".join(f(x) for x in PAPER_T2[s])))
 md.append("| Average (of means) | %s | %s |" % (" | ".join(f(sum(v) / len(v)) if v else "--" for v in avg.values()),
-                                              " / ".join(f(sum(PAPER_T2[s][i] for s in PAPER_T2) / 5) for i in range(4))))
+                                              " / ".join(f(sum(PAPER_T2[s][i] for s in PAPER_T2) / 5) for i in range(PAPER_COLS))))
+md.append("")
+
+# the same methods where a window can act: the startup window's first N / rate seconds hold the
+# prior's error for every method alike (evaluation/README.md, startup_acting)
+md += ["## Startup heading RMSE where a window can act [deg] (`startup_acting_heading_rmse_deg`: onset + 10 s to onset + 30 s, cut at the outage)", "",
+       "| Dataset | " + " | ".join(DISPLAY[c] for c in cols) + " |", "|---|" + "---|" * len(cols)]
+for s in scen:
+    md.append("| %s | %s |" % (LABEL[s], " | ".join(cell(S[s], c, "startup_acting_heading_rmse_deg", 3)[0] +
+                                                   pval(S[s], c, "startup_acting_heading_rmse_deg") for c in cols)))
+md.append("")
+
+# divergence (evaluation.divergence) and WinTA-GIL's decisions per run
+every = ["gnss_only", "lio_only", "gnss_ins", "baseline", "winta_gil", "winta_gil_consistent", "no_imu_comp", "no_quality_filter", "half_weight"]
+md += ["## Diverged runs per method (kept in every statistic above) and WinTA-GIL windows injected per run", "",
+       "| Dataset | " + " | ".join(DISPLAY[m] for m in every) + " | injected / windows per run (winta_gil; consistent) |",
+       "|---|" + "---|" * (len(every) + 1)]
+def per_run(s, m, k):
+    st = (S[s] or {}).get("methods", {}).get(m, {}).get(k) or {}
+    return st.get("mean")
+for s in scen:
+    dv = (S[s] or {}).get("diverged", {})
+    inj = "; ".join("%s / %s" % (f(per_run(s, m, "winta_injections")), f(per_run(s, m, "winta_windows"))) for m in ["winta_gil", "winta_gil_consistent"])
+    md.append("| %s | %s | %s |" % (LABEL[s], " | ".join(str(dv.get(m, "--")) for m in every), inj))
 md.append("")
 
 # Table III analog
-t3 = ["gnss_only", "lio_only", "gnss_ins", "baseline", "winta_gil"]
+t3 = ["gnss_only", "lio_only", "gnss_ins", "baseline", "winta_gil", "winta_gil_consistent"]
 md += ["## Table III analog: Seq. 001 recovery windows (real outages): position and yaw RMSE", "",
        "| Method | position RMSE [m] (`recovery_position_rmse_m`) | yaw RMSE [deg] (`recovery_heading_rmse_deg`) | paper pos [m] | paper yaw [deg] |",
        "|---|---|---|---|---|"]
 for m in t3:
     p, _ = cell(S.get("seq001"), m, "recovery_position_rmse_m", 3)
     y, _ = cell(S.get("seq001"), m, "recovery_heading_rmse_deg")
-    pp, py = PAPER_T3[m]
+    pp, py = PAPER_T3.get(m, (None, None))
     md.append("| %s | %s%s | %s%s | %s | %s |" % (DISPLAY[m], p, pval(S.get("seq001"), m, "recovery_position_rmse_m"),
                                                 y, pval(S.get("seq001"), m, "recovery_heading_rmse_deg") if y != "--" else "", f(pp), f(py)))
 md.append("")
 
 # ablation
-ab = ["winta_gil", "baseline", "no_imu_comp", "no_quality_filter", "half_weight"]
+ab = ["winta_gil", "baseline", "no_imu_comp", "no_quality_filter", "half_weight", "winta_gil_consistent"]
 keys = [("recovery_heading_rmse_deg", "heading RMSE, recovery window [deg]"), ("heading_rmse_deg", "heading RMSE, whole run [deg]"),
         ("position_rmse_m", "position RMSE [m]")]
 md += ["## Ablation: Building02, simulated 100 s GNSS outage", "",
@@ -160,7 +184,7 @@ md += ["## Convergence time after motion onset (heading error below 0.1 deg, `co
 conv = {}
 for s in scen:
     R = [r for r in runs(s) if r.get("status", "ok") == "ok"]
-    for m in ["baseline", "winta_gil", "gnss_ins"]:
+    for m in ["baseline", "winta_gil", "winta_gil_consistent", "gnss_ins"]:
         ts = [r.get("methods", {}).get(m, {}).get("convergence_time_s") for r in R]
         if not ts:
             continue
