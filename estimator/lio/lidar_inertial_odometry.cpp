@@ -1,6 +1,7 @@
 #include "estimator/lio/lidar_inertial_odometry.h"
 #include "estimator/lio/thread_cpu_clock.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -87,6 +88,9 @@ void LidarInertialOdometry::initialize(const StaticInitResult& r) {
   set_motion_priors(r.standstill_assumed ? opt_.init_sigma_vel_mps : opt_.init_moving_sigma_vel_mps,
                     r.standstill_assumed ? s_ba : r.gravity_mps2 * std::tan(opt_.init_moving_sigma_gravity_tilt_rad));
   standstill_checks_left_ = r.standstill_assumed ? opt_.standstill_check_scans : 0;
+  hypothesis_p_l_m_ = x_.p_l_m;
+  hypothesis_v_l_mps_.setZero();
+  hypothesis_t0_s_ = r.t_s;
   settling_ = !r.standstill_assumed && opt_.settle_scans > 0;
   settled_scans_ = 0;
   last_imu_used_ = ImuSample{};
@@ -113,18 +117,39 @@ void LidarInertialOdometry::set_motion_priors(double sigma_vel_mps, double sigma
       sigma_gravity_horizontal_mps2 * sigma_gravity_horizontal_mps2, s_ba * s_ba;
 }
 
-// The first registrations after an assumed standstill test it: at rest the scans do not move, so
-// the position corrections, normalized by their predicted covariance, sum to a chi-square with
-// 3 dof per scan. Beyond its (1 - standstill_check_alpha) quantile (and 2 cm in the last scan) the
-// standstill is refuted: the start was a constant acceleration or velocity the IMU could not see.
-bool LidarInertialOdometry::standstill_refuted_by(const LioState& predicted) {
+// The first registrations after an assumed standstill test it. Under the hypothesis the vehicle was
+// at rest at the initialization, so its position since then is what the IMU alone predicts from
+// v = 0 (the standstill hypothesis, advanced by the IMU part of every prediction and never
+// corrected); a vehicle that was already moving at a constant velocity or acceleration the IMU could
+// not see is displaced from it by v0 t + a t^2 / 2. Each check compares the registered position with
+// the hypothesis: chi-square with 3 dof under the registration's covariance plus the hypothesis's own
+// (the initial velocity sigma times t, the accelerometer bias sigma times t^2 / 2); beyond its
+// (1 - standstill_check_alpha / checks) quantile (Bonferroni over the checks) and 2 cm, the
+// standstill is refuted. Not the correction against the filter's prediction: each update teaches the
+// filter some of the velocity, so those corrections shrink while the vehicle keeps moving (street02
+// moving run 58: 4.0, 3.4, 2.7, 3.0, 2.2 cm whose summed NIS stayed just below the quantile at every
+// check, 43.3 < 44.6 at the fifth, while the robot had moved 0.3 m; the standstill stood, and the LIO
+// kept half the 2.8 deg tilt of the levelling over the start's 0.48 m/s^2, 2.5 % vertical drift).
+// Not the displacement from the map origin either: a true standstill that ends within the checks
+// moves, and the IMU sees it.
+void LidarInertialOdometry::advance_standstill_hypothesis(const LioState& before, const LioState& predicted) {
+  const double dt = predicted.t_s - before.t_s;
+  const Eigen::Vector3d dv_imu = predicted.v_l_mps - before.v_l_mps;
+  const Eigen::Vector3d dp_imu = predicted.p_l_m - before.p_l_m - before.v_l_mps * dt;
+  hypothesis_p_l_m_ += hypothesis_v_l_mps_ * dt + dp_imu;
+  hypothesis_v_l_mps_ += dv_imu;
+}
+
+bool LidarInertialOdometry::check_standstill() {
   if (standstill_checks_left_ <= 0) return false;
   --standstill_checks_left_;
-  const Eigen::Vector3d dp = x_.p_l_m - predicted.p_l_m;
-  standstill_nis_ += dp.dot(predicted.P.block<3, 3>(kPos, kPos).ldlt().solve(dp));
-  standstill_dof_ += 3;
-  if (dp.norm() < 0.02 || standstill_nis_ < chi_square_quantile(standstill_dof_, opt_.standstill_check_alpha))
-    return false;
+  const Eigen::Vector3d d = x_.p_l_m - hypothesis_p_l_m_;
+  const double t = x_.t_s - hypothesis_t0_s_;
+  const double s_v = opt_.init_sigma_vel_mps * t, s_a = 0.5 * opt_.init_sigma_accel_bias_mps2 * t * t;
+  const Eigen::Matrix3d S = x_.P.block<3, 3>(kPos, kPos) + (s_v * s_v + s_a * s_a) * Eigen::Matrix3d::Identity();
+  const double nis = d.dot(S.ldlt().solve(d));
+  const double alpha = opt_.standstill_check_alpha / std::max(1, opt_.standstill_check_scans);
+  if (d.norm() < 0.02 || nis < chi_square_quantile(3, alpha)) return false;
   standstill_checks_left_ = 0;
   standstill_refuted_ = true;
   settling_ = opt_.settle_scans > 0;
@@ -193,14 +218,16 @@ std::optional<OdometrySample> LidarInertialOdometry::add_scan(const LidarScan& s
 
   auto t0 = Clock::now();
   nodes_.clear();
+  const LioState before = x_;
   propagate_to(opt_, scan.t_end_s, &imu_, &x_, &nodes_, &last_imu_used_);
   timings_.propagate_s += seconds_since(t0);
 
   const LioState predicted = x_;
+  if (standstill_checks_left_ > 0) advance_standstill_hypothesis(before, predicted);
   UpdateReport rep = register_scan(scan, predicted);
   const bool registered = !rep.degenerate && rep.iterations > 0;
   LioState prior_used = predicted;
-  if (registered && standstill_refuted_by(predicted)) {
+  if (registered && check_standstill()) {
     // The scans so far were deskewed and registered at zero velocity while the vehicle moved. This
     // scan is registered again from its prediction redone with the velocity the registrations imply
     // since the last scan that fixed the position (degenerate scans between were left to the zero

@@ -55,7 +55,8 @@ class LidarInertialOdometry {
   void initialize(const StaticInitResult& r);
   OdometrySample make_output(const UpdateReport& rep) const;
   void set_motion_priors(double sigma_vel_mps, double sigma_gravity_horizontal_mps2);
-  bool standstill_refuted_by(const LioState& predicted);
+  void advance_standstill_hypothesis(const LioState& before, const LioState& predicted);
+  bool check_standstill();  // true when the registration just made refutes an assumed standstill
   void update_settling(const LioState& prior);
   const std::vector<Eigen::Vector3f>& deskew_and_downsample(const LidarScan& scan, const NodeEndState& end);
   UpdateReport register_scan(const LidarScan& scan, const LioState& prior);
@@ -80,8 +81,10 @@ class LidarInertialOdometry {
   bool standstill_refuted_ = false;
   Eigen::Vector3d p_last_position_fix_l_m_ = Eigen::Vector3d::Zero();
   double t_last_position_fix_s_ = 0.0;  // last scan whose pose a registration fixed (or the map seed)
-  double standstill_nis_ = 0.0;  // sum of the checked position corrections' NIS
-  int standstill_dof_ = 0;
+  // the standstill hypothesis: where the IMU alone puts the vehicle if it was at rest at the start
+  Eigen::Vector3d hypothesis_p_l_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hypothesis_v_l_mps_ = Eigen::Vector3d::Zero();
+  double hypothesis_t0_s_ = 0.0;
   bool settling_ = false;
   int settled_scans_ = 0;        // consecutive consistent registrations while settling
 };

@@ -179,6 +179,42 @@ TEST(LidarInertialOdometry, MovingStartRecoversTiltThroughTheGravityState) {
   EXPECT_LT(late_yaw_err, 0.3);
 }
 
+// A constant acceleration from the first sample (street02's robot: a step to 0.48 m/s^2): the IMU
+// sees a constant specific force and the initializer takes its first second for a standstill. The
+// scans must refute it within the checks (LioOptions::standstill_check_scans), and the gravity state
+// must then take the levelling's tilt (atan(0.48 / 9.81) = 2.8 deg). A test on the corrections against
+// the prediction never refuted this start (each update teaches the filter some velocity, so the
+// corrections shrink) and kept half the tilt, 1.45 deg, for the whole drive; the test against the
+// standstill hypothesis refutes at the fourth check (1.5 s) and 0.53 deg remain in the last 5 s.
+TEST(LidarInertialOdometry, ConstantAccelerationFromTheStartIsNoStandstill) {
+  const double t_end = 15.0;
+  PlanarMotion m;
+  m.start_accel_mps2 = 0.48;
+  m.v_max_mps = 1.44;  // 3 s of acceleration, then 1.44 m/s straight along +x
+  m.t_table_end_s = t_end + 1.0;
+  m.build_table();
+  const DriveResult r = drive(winta::test::structured_room(), m, t_end, 0.02);
+  ASSERT_GT(r.out.size(), 100u);
+  EXPECT_TRUE(r.all_finite);
+  EXPECT_FALSE(r.out.front().settling);  // the first scan became the map of an assumed standstill
+  const int checks = LioOptions{}.standstill_check_scans;
+  bool refuted = false;
+  for (int k = 1; k <= checks && k < static_cast<int>(r.out.size()); ++k) refuted = refuted || r.out[k].settling;
+  EXPECT_TRUE(refuted) << "no registration of the first " << checks << " refuted the assumed standstill";
+  double late_tilt = 0.0, late_speed_err = 0.0;
+  for (const auto& o : r.out) {
+    if (o.t_s < t_end - 5.0) continue;
+    const Eigen::Vector3d e = euler_from_quat(Eigen::Quaterniond(m.R_l_b(o.t_s).transpose()) * o.q_l_b);
+    late_tilt = std::max(late_tilt, std::max(std::abs(e(0)), std::abs(e(1))) * kRadToDeg);
+    const Eigen::Vector3d v_b = o.q_l_b.conjugate() * o.v_l_mps;
+    late_speed_err = std::max(late_speed_err, (v_b - Eigen::Vector3d(m.speed(o.t_s), 0, 0)).norm());
+  }
+  std::printf("[constant-acceleration start] first output %.2f s, last 5 s: tilt max %.4f deg, speed err max %.4f m/s\n",
+              r.out.front().t_s, late_tilt, late_speed_err);
+  EXPECT_LT(late_tilt, 1.0);  // 2.8 deg if the levelling's tilt were kept, 1.45 deg if shared with the bias
+  EXPECT_LT(late_speed_err, 0.05);
+}
+
 TEST(LidarInertialOdometry, OpenFieldReportsDegeneracyWithoutNaN) {
   const double t_end = 12.0;
   const auto m = circle_in_room(t_end);

@@ -56,12 +56,21 @@ namespace {
 double smoothstep(double u) { return u <= 0 ? 0 : (u >= 1 ? 1 : u * u * (3 - 2 * u)); }
 }  // namespace
 
-double PlanarMotion::speed(double t) const { return v_max_mps * smoothstep((t - t_move_s) / t_ramp_s); }
+double PlanarMotion::speed(double t) const {
+  if (start_accel_mps2 > 0) return std::clamp(start_accel_mps2 * t, 0.0, v_max_mps);
+  return v_max_mps * smoothstep((t - t_move_s) / t_ramp_s);
+}
 double PlanarMotion::accel(double t) const {
+  if (start_accel_mps2 > 0) return (t > 0 && start_accel_mps2 * t < v_max_mps) ? start_accel_mps2 : 0.0;
   const double u = (t - t_move_s) / t_ramp_s;
   return (u <= 0 || u >= 1) ? 0.0 : v_max_mps * 6.0 * u * (1 - u) / t_ramp_s;
 }
 double PlanarMotion::distance(double t) const {
+  if (start_accel_mps2 > 0) {
+    const double t_full = v_max_mps / start_accel_mps2;
+    if (t <= 0) return 0.0;
+    return t < t_full ? 0.5 * start_accel_mps2 * t * t : 0.5 * v_max_mps * t_full + v_max_mps * (t - t_full);
+  }
   const double u = (t - t_move_s) / t_ramp_s;
   if (u <= 0) return 0.0;
   if (u < 1) return v_max_mps * t_ramp_s * (u * u * u - 0.5 * u * u * u * u);

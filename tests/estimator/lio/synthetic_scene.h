@@ -30,9 +30,12 @@ BoxWorld structured_room();
 BoxWorld open_field();
 
 // Planar vehicle motion: speed ramps smoothly 0 -> v_max between t_move and t_move + t_ramp
-// (smoothstep), yaw rate = curvature * speed. Starts at the origin with yaw 0, level.
+// (smoothstep), yaw rate = curvature * speed. Starts at the origin with yaw 0, level. With
+// start_accel_mps2 > 0 the speed is instead a step of constant acceleration from t = 0 up to v_max
+// (what an IMU cannot tell from a standstill: its specific force is constant).
 struct PlanarMotion {
   double t_move_s = 1.0, t_ramp_s = 2.0, v_max_mps = 5.0, curvature_1pm = 0.0;
+  double start_accel_mps2 = 0.0;
   double t_table_end_s = 60.0;
 
   void build_table();  // call once after setting the parameters
