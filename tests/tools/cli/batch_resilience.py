@@ -15,14 +15,13 @@ import json
 import os
 import random
 import re
-import signal
 import subprocess
 import sys
 import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
-from cli_test_support import cleanup, report  # noqa: E402
+from cli_test_support import cleanup, kill_and_resume, report  # noqa: E402
 
 
 def records(path):
@@ -62,31 +61,15 @@ def main():
 
         # 2. kill + resume
         out = os.path.join(tmp, "killed")
-        kill_points, done_at_kill, attempts = [], [], 0
-        while True:
-            attempts += 1
-            cmd = base + ["--out", out] + (["--resume"] if attempts > 1 else [])
-            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-            if len(kill_points) < kills:
-                # Random point within the reference batch's duration, early ones included
-                # (before the first run ends, during the summary at the end).
-                delay = rng.uniform(0.05, 1.1 * t_ref)
-                try:
-                    proc.wait(timeout=delay)
-                except subprocess.TimeoutExpired:
-                    proc.send_signal(signal.SIGKILL)
-                    proc.wait()
-                    kill_points.append(delay)
-                    rj = os.path.join(out, "runs.jsonl")
-                    done_at_kill.append(len(records(rj)[0]) if os.path.exists(rj) else 0)
-                    continue
-            else:
-                proc.wait()
-            err = proc.stderr.read().decode()
-            if proc.returncode != 0:
-                fails.append("attempt %d exited %d: %s" % (attempts, proc.returncode, err.strip()[:300]))
-                break
-            break
+        done_at_kill = []
+
+        def count_recorded():
+            rj = os.path.join(out, "runs.jsonl")
+            done_at_kill.append(len(records(rj)[0]) if os.path.exists(rj) else 0)
+
+        kill_points, attempts, rc, err = kill_and_resume(base + ["--out", out], kills, t_ref, rng, count_recorded)
+        if rc != 0:
+            fails.append("attempt %d exited %d: %s" % (attempts, rc, err.strip()[:300]))
         recs, _ = records(os.path.join(out, "runs.jsonl"))
         idx = [r["run"] for r in recs]
         if sorted(idx) != list(range(runs)):

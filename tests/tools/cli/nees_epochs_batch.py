@@ -19,7 +19,6 @@ import math
 import os
 import random
 import shutil
-import signal
 import struct
 import subprocess
 import sys
@@ -27,7 +26,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
-from cli_test_support import cleanup, report  # noqa: E402
+from cli_test_support import cleanup, kill_and_resume, report  # noqa: E402
 
 
 def sh(cmd):
@@ -172,25 +171,9 @@ def main():
 
         # 3. kill + resume
         out = os.path.join(tmp, "killed")
-        kill_points, attempts = [], 0
-        while True:
-            attempts += 1
-            proc = subprocess.Popen(base + ["--threads", "2", "--out", out] + (["--resume"] if attempts > 1 else []),
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-            if len(kill_points) < kills:
-                delay = rng.uniform(0.05, 1.1 * t_ref)
-                try:
-                    proc.wait(timeout=delay)
-                except subprocess.TimeoutExpired:
-                    proc.send_signal(signal.SIGKILL)
-                    proc.wait()
-                    kill_points.append(delay)
-                    continue
-            else:
-                proc.wait()
-            if proc.returncode != 0:
-                fails.append("attempt %d exited %d: %s" % (attempts, proc.returncode, proc.stderr.read().decode()[:300]))
-            break
+        kill_points, attempts, rc, err = kill_and_resume(base + ["--threads", "2", "--out", out], kills, t_ref, rng)
+        if rc != 0:
+            fails.append("attempt %d exited %d: %s" % (attempts, rc, err[:300]))
         k_lines, dup = by_run(os.path.join(out, "nees_epochs.jsonl"))
         if dup or k_lines != ref_lines:
             fails.append("killed+resumed sidecar: runs %s, duplicates %s; lines equal the reference's: %s"
