@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Calibrate the lio_only drift model (estimator/methods/lio_drift_model.h) from `winta run` outputs.
 
-Usage: tools/calibrate_lio_drift.py RUN_DIR... [--kappa K] [--fixed Q_PSI,Q_H,Q_V]
-(--fixed: evaluate given densities instead of fitting them, e.g. to choose kappa on degenerate worlds)
+Usage: tools/calibrate_lio_drift.py RUN_DIR... [--kappa K] [--fixed Q_PSI,Q_H,Q_V] [--distortion]
+(--fixed: evaluate given densities instead of fitting them, e.g. to choose kappa on degenerate worlds;
+--distortion: fit the degenerate LIO's distortion sigma_b instead: e_h = B D, D the summed horizontal
+displacement of the degenerate outputs, B's entries iid N(0, sigma_b^2), so E|e_h|^2 = 2 sigma_b^2 |D|^2
+and sigma_b^2 = sum |e_h|^2 / (2 sum |D|^2) over every output with |D| > 1 m; prints the per-run NEES)
 Each RUN_DIR holds truth.tum, lio.tum (the LIO in its own frame l) and lio.csv (degenerate flags).
 The LIO frame is tied to the truth once, at the first LIO output (yaw + position, as
 evaluation/odometry_drift.h does), and never again. With W0(s) = effective distance (a degenerate
@@ -41,6 +44,8 @@ def load_run(d, kappa):
     e = pe - pt
     dpsi = np.angle(np.exp(1j * (yl + d0 - yt)))
     # effective distance and the yaw-walk lever integral along the estimated path (as the C++ does)
+    dpe = np.diff(pe[:, :2], axis=0)
+    D2 = np.concatenate([[0.0], (np.cumsum(dpe * deg[1:, None], axis=0) ** 2).sum(1)])
     W0 = np.zeros(len(L))
     Y = np.zeros(len(L))
     w0, w1, w2 = 0.0, np.zeros(2), np.zeros((2, 2))
@@ -56,7 +61,16 @@ def load_run(d, kappa):
         W0[i] = w0
         Y[i] = np.trace(M)  # K M K^T has the same trace for the horizontal 2x2 block
     return dict(name=d, e_h2=(e[:, :2] ** 2).sum(1), e_v2=e[:, 2] ** 2, dpsi2=dpsi ** 2, W0=W0, Y=Y,
-                deg=deg.mean(), dist=W0[-1])
+                deg=deg.mean(), dist=W0[-1], D2=D2)
+
+
+def fit_distortion(R):
+    m = [r["D2"] > 1.0 for r in R]
+    s2 = sum(r["e_h2"][k].sum() for r, k in zip(R, m)) / (2 * sum(r["D2"][k].sum() for r, k in zip(R, m)))
+    print("degenerate distortion sigma_b %.3f" % np.sqrt(s2))
+    for r, k in zip(R, m):
+        print("  %-40s degenerate %.2f  |D| %6.1f m  horizontal NEES (2 dof) %.2f"
+              % (r["name"], r["deg"], np.sqrt(r["D2"][-1]), (r["e_h2"][k] / (s2 * r["D2"][k])).mean()))
 
 
 def main():
@@ -64,8 +78,11 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--kappa", type=float, default=1.0)
     ap.add_argument("--fixed", default="")
+    ap.add_argument("--distortion", action="store_true")
     a = ap.parse_args()
     R = [load_run(d, a.kappa) for d in a.runs]
+    if a.distortion:
+        return fit_distortion(R)
     W = np.concatenate([r["W0"] for r in R])
     q_psi = np.concatenate([r["dpsi2"] for r in R]).sum() / W.sum()
     q_h = np.concatenate([r["e_h2"] for r in R]).sum() / (2 * W.sum())

@@ -35,6 +35,7 @@ std::vector<std::string> EstimatorOptions::validate() const {
   nonneg(lio_drift_yaw_rad2_per_m, "lio_drift_yaw_rad2_per_m");
   nonneg(lio_drift_pos_h_m2_per_m, "lio_drift_pos_h_m2_per_m");
   nonneg(lio_drift_pos_v_m2_per_m, "lio_drift_pos_v_m2_per_m");
+  nonneg(lio_drift_degenerate_scale_sigma, "lio_drift_degenerate_scale_sigma");
   if (!(lio_drift_degenerate_factor >= 1.0) || !std::isfinite(lio_drift_degenerate_factor))
     bad.push_back("lio_drift_degenerate_factor must be >= 1");
   if (!(course_min_speed_mps >= 0.0)) bad.push_back("course_min_speed_mps must be >= 0");

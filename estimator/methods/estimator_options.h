@@ -86,6 +86,10 @@ struct EstimatorOptions {
   // 10: the LIO's own velocity variance is ~12x larger on degenerate than on good Mid-70 scans
   // (6.6 vs 1.9 cm/s); the measured Mid-70 drift needs far more (it is a scale error, not a walk: math.md).
   double lio_drift_degenerate_factor = 10.0; // a metre covered by a degenerate scan counts this many times [-]. Default 10.
+  // The distortion of the displacement a degenerate LIO reports, a constant linear map per run
+  // (lio_drift_model.h). 0.1: moment fit over 11 held-out Mid-70 runs (seq001 and seq002, seeds 901-906;
+  // math.md "lio_only drift model"), 0.105, rounded down; Mid-360 worlds are rarely degenerate.
+  double lio_drift_degenerate_scale_sigma = 0.1;  // [-]. Default 0.1.
 
   // --- gnss_only ---
   double course_min_speed_mps = 1.0;       // the GNSS course gives the lever-arm yaw above this speed [m/s]. Default 1.

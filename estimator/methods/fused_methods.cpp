@@ -280,7 +280,7 @@ MethodResult run_fused(MethodId id, const EstimatorInput& in, const EstimatorOpt
   if (use_lio && o.lio_fusion == LioFusion::Pose) {
     LioPoseFusionOptions po = o.lio_pose;
     po.drift = {o.lio_drift_yaw_rad2_per_m, o.lio_drift_pos_h_m2_per_m, o.lio_drift_pos_v_m2_per_m,
-                o.lio_drift_degenerate_factor};
+                o.lio_drift_degenerate_factor, o.lio_drift_degenerate_scale_sigma};
     pose_fusion.emplace(po);
   }
   FusedLoop loop{in, o, name, t0, use_lio, init.first_gnss_index, v_lio, ekf, winta, pose_fusion, r};

@@ -16,6 +16,7 @@ void LioDriftAccumulator::add(const Eigen::Vector3d& p_n_m, bool degenerate) {
   W0_ += du;
   W1_ += du * 0.5 * (a + b);
   W2_ += du * ((a * a.transpose() + b * b.transpose()) / 3.0 + (a * b.transpose() + b * a.transpose()) / 6.0);
+  if (degenerate) D_ += b - a;
   p_last_ = b;
 }
 
@@ -31,6 +32,8 @@ Eigen::Matrix3d LioDriftAccumulator::position_covariance_m2() const {
     M = 0.5 * (M + M.transpose());
     cov += m_.yaw_rad2_per_m * K * M * K.transpose();
   }
+  const double s = m_.degenerate_scale_sigma;
+  cov += s * s * D_.head<2>().squaredNorm() * (Eigen::Matrix3d::Identity() - ez * ez.transpose());
   return cov;
 }
 

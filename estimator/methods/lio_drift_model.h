@@ -14,6 +14,12 @@
 //   with W0 = Int du, W1 = Int p(u) du, W2 = Int p(u) p(u)^T du accumulated exactly over the
 //   straight pieces between outputs. Distance covered by a scan flagged degenerate counts
 //   `degenerate_factor` times (du = kappa |dp|): there the scans do not hold the pose.
+//   A degenerate LIO also distorts the displacement it covers in degenerate scans: a linear map B
+//   on it, a random constant per run (the Mid-70 analogs drift like s, not like sqrt(s); math.md
+//   "lio_only drift model"). With D = the sum of the degenerate pieces' horizontal displacements
+//   and B's entries iid N(0, sigma_b^2) (scale along and skew across the unconstrained axis alike:
+//   which one a world leaves free is not known here), e_h = B D and
+//     Sigma_scale = sigma_b^2 |D|^2 (I - e_D e_D^T).
 #include <Eigen/Core>
 
 namespace winta::est {
@@ -23,6 +29,7 @@ struct LioDriftModel {
   double pos_h_m2_per_m = 0.0;     // q_h, per horizontal axis [m^2/m]
   double pos_v_m2_per_m = 0.0;     // q_v, vertical [m^2/m]
   double degenerate_factor = 1.0;  // kappa [-]
+  double degenerate_scale_sigma = 0.0;  // sigma_b: 1-sigma distortion of the degenerate displacement [-]
 };
 
 class LioDriftAccumulator {
@@ -46,6 +53,7 @@ class LioDriftAccumulator {
   double W0_ = 0.0;
   Eigen::Vector3d W1_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d W2_ = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d D_ = Eigen::Vector3d::Zero();  // sum of the degenerate pieces' displacements (horizontal used)
 };
 
 }  // namespace winta::est

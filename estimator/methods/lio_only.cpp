@@ -104,6 +104,7 @@ MethodResult run_lio_only(const EstimatorInput& in, const EstimatorOptions& o) {
   dm.pos_h_m2_per_m = o.lio_drift_pos_h_m2_per_m;
   dm.pos_v_m2_per_m = o.lio_drift_pos_v_m2_per_m;
   dm.degenerate_factor = o.lio_drift_degenerate_factor;
+  dm.degenerate_scale_sigma = o.lio_drift_degenerate_scale_sigma;
   LioDriftAccumulator drift(dm);  // starts at the first output at or after the start epoch g0
   for (const auto& s : in.lio) {
     if (!s.p_l_m.allFinite() || !s.q_l_b.coeffs().allFinite()) {

@@ -534,6 +534,8 @@ void bind_estimator(Binder& b, EstimatorSection& e) {
   b.field("lio_drift_pos_v_m2_per_m", o.lio_drift_pos_v_m2_per_m, kNonNeg, "lio_only: vertical position drift variance per metre [m^2/m]");
   b.field("lio_drift_degenerate_factor", o.lio_drift_degenerate_factor, between(1.0, 1e6),
           "lio_only: weight of a metre covered by a degenerate scan in the drift model [-]");
+  b.field("lio_drift_degenerate_scale_sigma", o.lio_drift_degenerate_scale_sigma, kNonNeg,
+          "lio_only: 1-sigma distortion (a constant linear map per run) of the displacement a degenerate LIO reports [-]");
   b.field("lio_update_rate_hz", o.lio_update_rate_hz, kPos, "max LIO updates per second [Hz]");
   b.field("lio_skip_degenerate", o.lio_skip_degenerate, "skip degenerate LIO samples");
   b.field("lio_skip_settling", o.lio_skip_settling,

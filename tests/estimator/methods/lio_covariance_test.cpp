@@ -87,6 +87,28 @@ TEST(LioDriftModel, StraightDriveMatchesTheClosedForm) {
   EXPECT_NEAR(acc.effective_distance_m(), d, 1e-9);
 }
 
+// The distortion of a degenerate LIO: a constant linear map B (entries iid N(0, sigma_b^2)) on the
+// displacement covered in degenerate scans gives e_h = B D, D their summed horizontal displacement:
+// sigma_b^2 |D|^2 per horizontal axis on a straight degenerate leg, and nothing on a closed
+// degenerate loop (D = 0: a linearly distorted closed loop still closes).
+TEST(LioDriftModel, DegenerateDistortionFollowsTheDegenerateDisplacement) {
+  LioDriftModel m;  // only the distortion term
+  m.degenerate_scale_sigma = 0.2;
+  LioDriftAccumulator straight(m);
+  straight.add(Eigen::Vector3d::Zero(), false);
+  straight.add(Eigen::Vector3d(30.0, 0.0, 0.0), false);  // 30 m good, then 50 m degenerate, north
+  straight.add(Eigen::Vector3d(80.0, 0.0, 0.0), true);
+  Eigen::Matrix3d expect = Eigen::Matrix3d::Zero();
+  expect(0, 0) = expect(1, 1) = 0.2 * 0.2 * 50.0 * 50.0;
+  EXPECT_LT((straight.position_covariance_m2() - expect).norm(), 1e-9) << straight.position_covariance_m2();
+  LioDriftAccumulator loop(m);
+  loop.add(Eigen::Vector3d::Zero(), false);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(40, 0, 0), Eigen::Vector3d(40, 40, 0), Eigen::Vector3d(0, 40, 0),
+                                   Eigen::Vector3d(0, 0, 0)})
+    loop.add(p, true);
+  EXPECT_LT(loop.position_covariance_m2().norm(), 1e-9);
+}
+
 TEST(LioDriftModel, LShapedPathAndDegenerateDistance) {
   // 100 m east, then 60 m north; the north leg is flagged degenerate (counts kappa times)
   const LioDriftModel m = model();
