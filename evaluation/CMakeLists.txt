@@ -9,6 +9,13 @@ add_library(winta_evaluation STATIC
   heading_observations.cpp
   odometry_drift.cpp
   fix_reference_metrics.cpp
+  matched_poses.cpp
+  error_statistics.cpp
+  trajectory_alignment.cpp
+  absolute_pose_error.cpp
+  relative_pose_error.cpp
+  segment_drift.cpp
+  trajectory_metrics.cpp
   run_evaluation.cpp
   statistics.cpp
   wilcoxon.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "evaluation/divergence.h"
+#include "evaluation/trajectory_metrics.h"
 
 namespace winta::eval {
 
@@ -26,6 +27,8 @@ struct EvaluationOptions {
   // stay as they are. (default 10)
   double acting_delay_s = 10.0;
   DivergenceOptions divergence;          // when a method counts as diverged (divergence.h)
+  TrajectoryMetricsOptions trajectory;   // RPE deltas and KITTI segments of the evo-style metrics
+                                         //     (trajectory_metrics.h; not a scenario key)
 
   // Names every bad field; empty when valid.
   std::vector<std::string> validate() const;

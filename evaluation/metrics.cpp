@@ -7,6 +7,8 @@
 
 #include "core/rotation.h"
 #include "evaluation/gnss_outages.h"
+#include "evaluation/matched_poses.h"
+#include "evaluation/trajectory_metrics.h"
 
 namespace winta::eval {
 namespace {
@@ -166,6 +168,7 @@ std::vector<std::string> EvaluationOptions::validate() const {
   if (!(divergence.position_bound_m > 0.0)) bad.push_back("divergence.position_bound_m must be > 0");
   if (!(divergence.sigma_factor > 0.0)) bad.push_back("divergence.sigma_factor must be > 0");
   if (!(divergence.min_duration_s >= 0.0)) bad.push_back("divergence.min_duration_s must be >= 0");
+  for (const auto& s : trajectory.validate()) bad.push_back(s);
   return bad;
 }
 
@@ -363,6 +366,9 @@ MethodMetrics evaluate_errors(const std::vector<ErrorSample>& errors, const Traj
     }
     v["diverged"] = any ? 1.0 : 0.0;
   }
+
+  // evo-style aligned and relative metrics (trajectory_metrics.h), beside the unaligned ones
+  add_trajectory_metrics(match_poses(est, truth, o.truth_tolerance_s), has_attitude, o.trajectory, v);
 
   // a NaN heading over the whole run is a failure too
   if (!m.failed && has_attitude && std::isnan(v["heading_rmse_deg"])) {

@@ -23,6 +23,7 @@
 //   diverged, heading_diverged, position_diverged (0/1) and heading_diverged_at_s,
 //     position_diverged_at_s (present when diverged): lost track beyond a bound and beyond the
 //     method's own sigma for a stated time (divergence.h); the run stays "ok" and its metrics count
+//   ape_*, rpe_*, kitti_*: evo-style aligned and relative trajectory metrics (trajectory_metrics.h)
 //   num_samples, failed (0/1)
 // A key is absent when it does not apply (no attitude, no outage, no covariance); it is NaN
 // when it applies but cannot be computed (e.g. a window without samples, never converged).

@@ -4,6 +4,13 @@ winta_add_gtest(NAME winta_eval_metrics_test LABEL unit
   SOURCES metrics_test.cpp gnss_outages_test.cpp odometry_drift_test.cpp divergence_test.cpp
           fix_reference_metrics_test.cpp
   LIBS winta_evaluation)
+# evo-style aligned and relative trajectory metrics against planted transforms and drifts with
+# closed-form answers (APE under four alignments, RPE per distance/time delta, KITTI drift).
+winta_add_gtest(NAME winta_eval_trajectory_test LABEL unit
+  SOURCES matched_poses_test.cpp error_statistics_test.cpp trajectory_alignment_test.cpp
+          absolute_pose_error_test.cpp relative_pose_error_test.cpp segment_drift_test.cpp
+          trajectory_metrics_test.cpp
+  LIBS winta_evaluation)
 winta_add_gtest(NAME winta_eval_statistics_test LABEL unit
   SOURCES statistics_test.cpp wilcoxon_test.cpp chi_square_test.cpp nees_epochs_test.cpp samplers_test.cpp
   LIBS winta_evaluation)
