@@ -1,13 +1,16 @@
 #include "evaluation/trajectory_alignment.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <cmath>
 
 namespace winta::eval {
 namespace {
 
-// Below this mean squared spread [m^2] the positions do not determine a rotation (or a scale).
+// Below this mean squared horizontal spread [m^2] the positions do not determine a yaw.
 constexpr double kMinSpreadM2 = 1e-12;
+// Below this ratio to the largest the second singular value of the cross-covariance counts as 0.
+constexpr double kMinRelativeSingularValue = 1e-12;
 
 AlignmentTransform invalid() {
   AlignmentTransform T;
@@ -15,9 +18,14 @@ AlignmentTransform invalid() {
   return T;
 }
 
-double mean_squared_spread(const Eigen::Matrix3Xd& p) {
-  const Eigen::Vector3d mean = p.rowwise().mean();
-  return (p.colwise() - mean).squaredNorm() / static_cast<double>(p.cols());
+// evo refuses an Umeyama fit whose cross-covariance (eq. 38) has rank < 2 (GeometryException
+// "Degenerate covariance rank"): positions standing still or on one straight line leave the
+// rotation about that line free. The same rule here, relative to the largest singular value.
+bool umeyama_determined(const Eigen::Matrix3Xd& p_est_e_m, const Eigen::Matrix3Xd& p_true_n_m) {
+  const Eigen::Matrix3Xd x = p_est_e_m.colwise() - p_est_e_m.rowwise().mean();
+  const Eigen::Matrix3Xd y = p_true_n_m.colwise() - p_true_n_m.rowwise().mean();
+  const Eigen::Vector3d d = Eigen::JacobiSVD<Eigen::Matrix3d>(y * x.transpose()).singularValues();
+  return d(0) > 0.0 && d(1) > kMinRelativeSingularValue * d(0);
 }
 
 // SE(3) / Sim(3): Eigen::umeyama is Umeyama 1991's closed form (SVD of the cross-covariance,
@@ -61,8 +69,7 @@ AlignmentTransform align_trajectory(const Eigen::Matrix3Xd& p_est_e_m, const Eig
   if (p_est_e_m.cols() < 3 || p_est_e_m.cols() != p_true_n_m.cols()) return invalid();
   if (!p_est_e_m.allFinite() || !p_true_n_m.allFinite()) return invalid();
   if (alignment == Alignment::PositionYaw) return position_yaw_fit(p_est_e_m, p_true_n_m);
-  if (mean_squared_spread(p_est_e_m) < kMinSpreadM2 || mean_squared_spread(p_true_n_m) < kMinSpreadM2)
-    return invalid();
+  if (!umeyama_determined(p_est_e_m, p_true_n_m)) return invalid();
   return umeyama_fit(p_est_e_m, p_true_n_m, alignment == Alignment::Sim3);
 }
 

@@ -16,8 +16,9 @@ namespace winta::eval {
 enum class Alignment { None, SE3, Sim3, PositionYaw };
 
 // p_aligned_n_m = scale * R_n_e * p_est_e_m + t_n_m, where e is the frame the estimate believes
-// to be n. `valid` is false when the fit is not determined (fewer than 3 positions, or positions
-// that do not spread: zero variance, or zero horizontal spread for PositionYaw).
+// to be n. `valid` is false when the fit is not determined: fewer than 3 positions; for SE3/Sim3
+// a cross-covariance of rank < 2 (standing still or one straight line, where evo refuses too);
+// for PositionYaw no horizontal spread of the estimate.
 struct AlignmentTransform {
   Eigen::Matrix3d R_n_e = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_n_m = Eigen::Vector3d::Zero();

@@ -71,6 +71,13 @@ TEST(TrajectoryAlignment, UndeterminedFitsAreInvalid) {
   for (auto& m : still) m.p_est_n_m = m.p_true_n_m = Eigen::Vector3d(1.0, 2.0, 3.0);
   for (Alignment a : {Alignment::SE3, Alignment::Sim3, Alignment::PositionYaw})
     EXPECT_FALSE(align_trajectory(estimated_positions(still), true_positions(still), a).valid);
+  // one straight line: the rotation about it is free (evo: "Degenerate covariance rank"); the
+  // yaw of a horizontal line is not
+  auto line = wiggly_truth(50);
+  for (auto& m : line) m.p_est_n_m = m.p_true_n_m = Eigen::Vector3d(m.t_s, 2.0 * m.t_s, 0.0);
+  EXPECT_FALSE(align_trajectory(estimated_positions(line), true_positions(line), Alignment::SE3).valid);
+  EXPECT_FALSE(align_trajectory(estimated_positions(line), true_positions(line), Alignment::Sim3).valid);
+  EXPECT_TRUE(align_trajectory(estimated_positions(line), true_positions(line), Alignment::PositionYaw).valid);
 }
 
 }  // namespace

@@ -51,14 +51,37 @@ TEST(TrajectoryMetrics, KeysOfAnAttitudeMethodAndTheirValues) {
   // no alignment: the same errors as the unaligned position RMSE
   EXPECT_NEAR(m.values.at("ape_none_rmse_m"), m.values.at("position_rmse_m"), 1e-9);
   EXPECT_NEAR(m.values.at("ape_none_max_m"), m.values.at("max_position_error_m"), 1e-12);
-  EXPECT_NEAR(m.values.at("ape_sim3_scale"), 1.0 / 1.05, 1e-9);
-  EXPECT_LT(m.values.at("ape_sim3_rmse_m"), 1e-9);
-  // a straight line: SE(3) keeps 5 % of each |x_k - x_mean|, x_k = h k (k = 0..N-1, N = 801,
-  // h = 0.125 m) with variance h^2 (N^2 - 1) / 12
-  EXPECT_NEAR(m.values.at("ape_se3_rmse_m"), 0.05 * 0.125 * std::sqrt((801.0 * 801.0 - 1.0) / 12.0), 1e-9);
+  // one straight line: the rotation about it is free, evo refuses the Umeyama fit and so does this
+  EXPECT_TRUE(std::isnan(m.values.at("ape_se3_rmse_m")));
+  EXPECT_TRUE(std::isnan(m.values.at("ape_sim3_scale")));
+  // 4-DoF is determined (the line's horizontal direction) and keeps 5 % of each |x_k - x_mean|,
+  // x_k = h k (k = 0..N-1, N = 801, h = 0.125 m) with variance h^2 (N^2 - 1) / 12
+  EXPECT_NEAR(m.values.at("ape_4dof_rmse_m"), 0.05 * 0.125 * std::sqrt((801.0 * 801.0 - 1.0) / 12.0), 1e-9);
   EXPECT_NEAR(m.values.at("kitti_drift_pct"), 5.0, 0.1);
   EXPECT_NEAR(m.values.at("rpe_1s_trans_rmse_m"), 0.05, 1e-9);  // 1 m/s, 5 % too far, level, yaw 0
   EXPECT_NEAR(m.values.at("rpe_1s_rot_rmse_deg"), 0.0, 1e-9);
+}
+
+TEST(TrajectoryMetrics, AlignedKeysOfATurningRun) {
+  // L-shaped truth (50 m north, then 50 m east); the estimate 1.05 times as large and shifted
+  PlantedRun r = offset_run(true);
+  for (std::size_t k = 0; k < r.truth.samples.size(); ++k) {
+    const double s_m = r.truth.samples[k].t_s;
+    const Eigen::Vector3d p = s_m <= 50.0 ? Eigen::Vector3d(s_m, 0.0, 0.0) : Eigen::Vector3d(50.0, s_m - 50.0, 0.0);
+    r.truth.samples[k].p_n_m = p;
+    r.est.samples[k].p_n_m = 1.05 * p + Eigen::Vector3d(0.0, 2.0, 0.0);
+  }
+  const MethodMetrics m = evaluate_trajectory(r.est, r.truth, {});
+  EXPECT_NEAR(m.values.at("ape_sim3_scale"), 1.0 / 1.05, 1e-9);
+  EXPECT_LT(m.values.at("ape_sim3_rmse_m"), 1e-9);
+  // SE(3) and 4-DoF keep 5 % of each |p_i - p_mean|
+  double sum_sq = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& g : r.truth.samples) mean += g.p_n_m / static_cast<double>(r.truth.samples.size());
+  for (const auto& g : r.truth.samples) sum_sq += (g.p_n_m - mean).squaredNorm();
+  const double rms_spread_m = std::sqrt(sum_sq / static_cast<double>(r.truth.samples.size()));
+  EXPECT_NEAR(m.values.at("ape_se3_rmse_m"), 0.05 * rms_spread_m, 1e-9);
+  EXPECT_NEAR(m.values.at("ape_4dof_rmse_m"), 0.05 * rms_spread_m, 1e-9);
 }
 
 TEST(TrajectoryMetrics, PositionOnlyMethodsHaveApeButNoRelativeKeys) {
