@@ -92,7 +92,10 @@ if(WINTA_FUZZ)
     estimator/ins/static_detector.cpp estimator/ins/motion_alignment.cpp
     estimator/ins/covariance_utils.cpp estimator/ins/gyro_yaw_change.cpp estimator/lio/lio_options.cpp
     estimator/methods/estimator_options.cpp estimator/methods/method_id.cpp estimator/winta/winta_options.cpp
-    evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/divergence.cpp evaluation/error_series.cpp)
+    evaluation/gnss_outages.cpp evaluation/metrics.cpp evaluation/divergence.cpp evaluation/error_series.cpp
+    evaluation/trajectory_metrics.cpp evaluation/matched_poses.cpp evaluation/error_statistics.cpp
+    evaluation/trajectory_alignment.cpp evaluation/absolute_pose_error.cpp evaluation/relative_pose_error.cpp
+    evaluation/segment_drift.cpp)
   list(TRANSFORM _loader_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_scenario_loader fuzz/fuzz_scenario_loader.cpp ${_loader_sources})
   winta_target_defaults(fuzz_scenario_loader)
